@@ -15,6 +15,7 @@ namespace obc {
 
 namespace {
 constexpr std::size_t kBufferBytes = 2 * kMaxLineBytes;
+constexpr std::size_t kReadBytes = 128 * 1024;
 }
 
 std::unique_ptr<InputFile> InputFile::open(const std::string& path) {
@@ -82,7 +83,9 @@ bool InputFile::fill() {
         return n > 0;
     }
     for (;;) {
-        ssize_t n = ::read(fd_, buf_.get() + end_, room);
+        // At most kReadBytes at a time: the bytes just read are parsed while still in the
+        // processor's cache, and a pipe returns what it has anyway.
+        ssize_t n = ::read(fd_, buf_.get() + end_, std::min(room, kReadBytes));
         if (n > 0) {
             end_ += static_cast<std::size_t>(n);
             total_ += static_cast<std::uint64_t>(n);

@@ -4,6 +4,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "obc/error.hpp"
 #include "obc/numbers.hpp"
 
@@ -28,30 +32,50 @@ bool isText(std::string_view s) {
     }
     return true;
 }
+inline bool isBlankChar(char c) {
+    return c == ' ' || c == '\t' || c == '\r';
+}
+
+// The end of the run of digits from p (eight at a time while eight remain).
+inline const char* skipDigits(const char* p, const char* end) {
+    while (end - p >= 8) {
+        std::uint64_t v;
+        std::memcpy(&v, p, 8);
+        // a byte is a digit when its high nibble is 3 both as it is and after adding 6
+        const std::uint64_t hi = 0xf0f0f0f0f0f0f0f0u;
+        if (((v & hi) | (((v + 0x0606060606060606u) & hi) >> 4)) != 0x3333333333333333u) break;
+        p += 8;
+    }
+    while (p != end && static_cast<unsigned char>(*p - '0') < 10) ++p;
+    return p;
+}
+
 /// A field that parseDouble would accept as a finite number or NaN, or an empty one; checked
 /// without converting it (the magnitude is not checked).
 bool looksLikeNumber(std::string_view t) {
-    t = trim(t);
+    if (!t.empty() && (isBlankChar(t.front()) || isBlankChar(t.back()))) t = trim(t);
     if (t.empty()) return true;
-    std::size_t i = 0;
-    if (t[i] == '+' || t[i] == '-') ++i;
-    if (t.size() - i == 3 && (t[i] | 0x20) == 'n' && (t[i + 1] | 0x20) == 'a' && (t[i + 2] | 0x20) == 'n')
+    const char* p = t.data();
+    const char* const end = p + t.size();
+    if (*p == '+' || *p == '-') ++p;
+    if (end - p == 3 && (p[0] | 0x20) == 'n' && (p[1] | 0x20) == 'a' && (p[2] | 0x20) == 'n')
         return true;
-    std::size_t digits = 0;
-    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++digits;
-    if (i < t.size() && t[i] == '.') {
-        ++i;
-        while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++digits;
+    const char* q = skipDigits(p, end);
+    bool digits = q != p;
+    if (q != end && *q == '.') {
+        const char* r = skipDigits(q + 1, end);
+        digits = digits || r != q + 1;
+        q = r;
     }
-    if (digits == 0) return false;
-    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
-        ++i;
-        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
-        std::size_t exp_digits = 0;
-        while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i, ++exp_digits;
-        if (exp_digits == 0) return false;
+    if (!digits) return false;
+    if (q != end && (*q == 'e' || *q == 'E')) {
+        ++q;
+        if (q != end && (*q == '+' || *q == '-')) ++q;
+        const char* r = skipDigits(q, end);
+        if (r == q) return false;
+        q = r;
     }
-    return i == t.size();
+    return q == end;
 }
 }  // namespace
 
@@ -122,51 +146,103 @@ void WideCsv::badField(std::size_t column, std::string_view text, const char* bo
                    text.empty() ? "empty" : quoteForMessage(text), bound, hint);
 }
 
+namespace {
+
+// Appends the offsets of the commas in [row, row + size) to `at`, stopping after `limit` of
+// them; returns how many were found.
+std::size_t findCommas(const char* row, std::size_t size, std::uint32_t* at, std::size_t limit) {
+    std::size_t n = 0, i = 0;
+#if defined(__SSE2__)
+    // Sixteen bytes at a time: one comparison gives a bit per comma.
+    const __m128i comma = _mm_set1_epi8(',');
+    for (; i + 16 <= size; i += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + i));
+        auto mask = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, comma)));
+        while (mask != 0) {
+            if (n == limit) return n;
+            at[n++] = static_cast<std::uint32_t>(i + static_cast<std::size_t>(__builtin_ctz(mask)));
+            mask &= mask - 1;
+        }
+    }
+#endif
+    for (; i < size; ++i) {
+        if (row[i] != ',') continue;
+        if (n == limit) return n;
+        at[n++] = static_cast<std::uint32_t>(i);
+    }
+    return n;
+}
+
+}  // namespace
+
 bool WideCsv::next(double& time_s, double* slots, std::int64_t& line) {
     std::string_view row;
     for (;;) {
         if (!lines_.next(row)) return false;
+        if (!row.empty() && !isBlankChar(row.front())) break;
         if (!trim(row).empty()) break;  // blank lines are skipped
     }
     line = lines_.lineNumber();
     const std::size_t nslots = schema_.slot_names.size();
     for (std::size_t s = 0; s < nslots; ++s) slots[s] = std::numeric_limits<double>::quiet_NaN();
-    const char* p = row.data();
-    const char* end = p + row.size();
     const std::size_t ncols = column_slot_.size();
+    if (action_.size() != ncols) {  // once: what to do with each column
+        action_.clear();
+        for (std::size_t c = 0; c < ncols; ++c) {
+            const int slot = column_slot_[c];
+            action_.push_back(slot == -1   ? Action::time
+                              : slot == -2 ? Action::ignore
+                              : !schema_.convert.empty() && !schema_.convert[static_cast<std::size_t>(slot)]
+                                  ? Action::check
+                                  : Action::convert);
+        }
+        commas_.resize(ncols);
+    }
+    // A row of ncols fields has ncols - 1 commas; one more is enough to know it has too many.
+    const std::size_t ncommas = findCommas(row.data(), row.size(), commas_.data(), ncols);
+    const char* const base = row.data();
+    std::size_t from = 0;
     for (std::size_t c = 0; c < ncols; ++c) {
-        const char* comma = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
-        const char* fend = comma ? comma : end;
-        if (!comma && c + 1 < ncols)
+        const bool has_comma = c < ncommas;
+        if (!has_comma && c + 1 < ncols)
             throwDataError(lines_.input().name(), line, "field count", std::to_string(c + 1),
                            "the header has " + std::to_string(ncols) + " columns",
                            lines_.lastLineTerminated() ? "" : "the file ends inside this row: is it complete?");
-        if (comma && c + 1 == ncols)
+        if (has_comma && c + 1 == ncols)
             throwDataError(lines_.input().name(), line, "field count",
                            "more than " + std::to_string(ncols),
                            "the header has " + std::to_string(ncols) + " columns");
-        std::string_view text(p, static_cast<std::size_t>(fend - p));
-        const int slot = column_slot_[c];
-        if (slot >= 0 && !schema_.convert.empty() && !schema_.convert[static_cast<std::size_t>(slot)]) {
-            if (!looksLikeNumber(text)) badField(c, text, "expected a number");
-        } else if (slot != -2) {
-            double v;
-            ParseStatus st = parseDouble(text, v);
-            if (slot == -1) {
+        const std::size_t to = has_comma ? commas_[c] : row.size();
+        const std::string_view text(base + from, to - from);
+        from = to + 1;
+        switch (action_[c]) {
+            case Action::ignore: break;
+            case Action::check:
+                if (!looksLikeNumber(text)) badField(c, text, "expected a number");
+                break;
+            case Action::time: {
+                double v;
+                const ParseStatus st = parseDouble(text, v);
                 if (st == ParseStatus::empty) badField(c, text, "a time is required in every row");
                 if (st != ParseStatus::ok || !std::isfinite(v))
                     badField(c, text, "must be a finite number of seconds");
                 time_s = v;
-            } else if (st == ParseStatus::ok) {
-                if (std::isinf(v)) badField(c, text, "must be finite", "NaN or an empty field marks a missing value");
-                slots[slot] = v;
-            } else if (st == ParseStatus::out_of_range) {
-                badField(c, text, "beyond the range of a double");
-            } else if (st == ParseStatus::not_a_number) {
-                badField(c, text, "expected a number");
-            }  // empty: missing value, stays NaN
+                break;
+            }
+            case Action::convert: {
+                double v;
+                const ParseStatus st = parseDouble(text, v);
+                if (st == ParseStatus::ok) {
+                    if (std::isinf(v)) badField(c, text, "must be finite", "NaN or an empty field marks a missing value");
+                    slots[column_slot_[c]] = v;
+                } else if (st == ParseStatus::out_of_range) {
+                    badField(c, text, "beyond the range of a double");
+                } else if (st == ParseStatus::not_a_number) {
+                    badField(c, text, "expected a number");
+                }  // empty: missing value, stays NaN
+                break;
+            }
         }
-        p = fend + 1;
     }
     return true;
 }

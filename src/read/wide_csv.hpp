@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "obc/input.hpp"
@@ -39,6 +40,9 @@ private:
     std::vector<std::string> header_;
     std::vector<int> column_slot_;  ///< per column: slot index, -1 time, -2 ignored
     std::vector<bool> has_column_;
+    enum class Action : std::uint8_t { time, convert, check, ignore };
+    std::vector<Action> action_;          ///< per column, from column_slot_ and the schema
+    std::vector<std::uint32_t> commas_;   ///< per row: where its commas are (scratch)
 };
 
 }  // namespace obc

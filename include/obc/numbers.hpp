@@ -18,6 +18,11 @@ ParseStatus parseInt(std::string_view text, long long& out);
 
 /// Appends the shortest text that reads back to exactly `value`. NaN is written as "nan".
 void appendNumber(std::string& out, double value);
+/// The same text written at `at`, which needs kNumberRoom bytes of room (the text itself is
+/// at most kMaxNumberChars long; the rest is scratch that may be overwritten). Returns the end.
+char* writeNumber(char* at, double value);
+inline constexpr std::size_t kMaxNumberChars = 24;
+inline constexpr std::size_t kNumberRoom = 48;
 void appendNumber(std::string& out, long long value);
 inline void appendNumber(std::string& out, int value) { appendNumber(out, static_cast<long long>(value)); }
 inline void appendNumber(std::string& out, std::size_t value) {

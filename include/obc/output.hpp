@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace obc {
 
@@ -27,6 +28,8 @@ public:
     void maybeFlush() {
         if (buf_.size() >= kFlushBytes) flush();
     }
+    /// Appends text; a large piece goes straight to the file (after the buffer) uncopied.
+    void write(std::string_view text);
     /// Writes the buffer out.
     void flush();
     /// Flushes and closes; errors are reported here, not lost in a destructor.
@@ -37,6 +40,7 @@ public:
 
 private:
     OutputFile() = default;
+    void writeAll(const char* data, std::size_t size);
     static constexpr std::size_t kFlushBytes = 1u << 18;
     int fd_ = -1;
     bool owns_ = false;

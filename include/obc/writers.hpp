@@ -16,34 +16,55 @@ namespace obc {
 void appendJsonString(std::string& out, std::string_view s);
 void appendJsonNumber(std::string& out, double v);
 
-/// The text of every number a window's rows need, formatted once and shared by the writers
-/// (a command value appears in trajectory.csv, commands.csv and commands.json). Register it
-/// before the sinks that use it.
+/// The text of a window's rows, every number formatted once and written straight into the
+/// pieces the writers need (a command appears in trajectory.csv, commands.csv and
+/// commands.json). Register it before the sinks that use it; `Parts` says which pieces to make.
+/// The text depends on the window alone, so any thread may format a window (format()) and
+/// hand it over (swap()).
 class WindowText final : public WindowSink {
 public:
-    explicit WindowText(double lead_in_s) : lead_in_s_(lead_in_s) {}
+    struct Parts {
+        bool trajectory = true;     ///< trajectory.csv rows
+        bool commands_csv = true;   ///< commands.csv rows
+        bool commands_json = true;  ///< commands.json lists: times and one per joint
+    };
+    WindowText(double lead_in_s, Parts parts) : lead_in_s_(lead_in_s), parts_(parts) {}
+    /// A text of the same settings, empty.
+    WindowText sameSettings() const { return WindowText(lead_in_s_, parts_); }
     void onWindow(const WindowResult& w, const std::vector<SampleOut>& samples) override;
-    /// Per sample: 0 time, 1 + 4j + {0 human, 1 composed, 2 regulated, 3 command} of joint j.
-    static constexpr int kPerSample = 33;
-    static constexpr int kTime = 0;
-    static constexpr int value(int joint, int part) { return 1 + 4 * joint + part; }
-    std::string_view get(std::size_t sample, int k) const {
-        const std::size_t i = sample * kPerSample + static_cast<std::size_t>(k);
-        // each value is followed by one separator: ',' or the row's '\n'
-        return std::string_view(rows_).substr(offsets_[i], offsets_[i + 1] - 1 - offsets_[i]);
-    }
-    /// The window's rows of trajectory.csv, ready to write.
-    const std::string& rows() const { return rows_; }
-    /// The commands.json time of a sample: elapsed time plus the lead-in.
-    std::string_view jsonTime(std::size_t sample) const {
-        return std::string_view(json_times_)
-            .substr(json_offsets_[sample], json_offsets_[sample + 1] - json_offsets_[sample]);
+    void format(const std::vector<SampleOut>& samples);
+    /// Exchanges the formatted text with a WindowText of the same settings.
+    void swap(WindowText& other) noexcept;
+
+    /// The window's rows of trajectory.csv (time and J_human, J_composed, J_regulated,
+    /// J_command per joint), each ending in '\n'.
+    std::string_view trajectoryRows() const { return traj_.view(); }
+    /// The window's rows of commands.csv (time and the eight commands).
+    std::string_view commandRows() const { return csv_.view(); }
+    /// The window's part of a commands.json list, comma-separated: the times (elapsed time
+    /// plus the lead-in) or joint j's commands.
+    std::string_view jsonTimes() const { return times_.view(); }
+    std::string_view jsonAngles(int joint) const {
+        return angles_[static_cast<std::size_t>(joint)].view();
     }
 
 private:
+    /// Storage that only grows, so it is zero-filled once, not per window.
+    struct Piece {
+        std::string storage;
+        std::size_t used = 0;
+        char* start(std::size_t bound) {
+            if (storage.size() < bound) storage.resize(bound);
+            used = 0;
+            return storage.data();
+        }
+        void end(const char* p) { used = static_cast<std::size_t>(p - storage.data()); }
+        std::string_view view() const { return {storage.data(), used}; }
+    };
     double lead_in_s_;
-    std::string rows_, json_times_;
-    std::vector<std::uint32_t> offsets_, json_offsets_;
+    Parts parts_;
+    Piece traj_, csv_, times_;
+    std::array<Piece, kNumArmJoints> angles_;
 };
 
 /// trajectory.csv: time and J_human, J_composed, J_regulated, J_command per joint.
@@ -85,6 +106,8 @@ private:
 class CommandsJsonSink final : public WindowSink {
 public:
     explicit CommandsJsonSink(const WindowText& text);
+    CommandsJsonSink(const CommandsJsonSink&) = delete;
+    CommandsJsonSink& operator=(const CommandsJsonSink&) = delete;
     void onWindow(const WindowResult& w, const std::vector<SampleOut>& samples) override;
     void writeTo(OutputFile& out);
 

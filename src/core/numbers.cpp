@@ -963,8 +963,12 @@ ParseStatus parseInt(std::string_view text, long long& out) {
     return ParseStatus::ok;
 }
 
+char* writeNumber(char* at, double value) {
+    return writeShortest(at, value);
+}
+
 void appendNumber(std::string& out, double value) {
-    char buf[48];
+    char buf[kNumberRoom];
     const char* end = writeShortest(buf, value);
     out.append(buf, static_cast<std::size_t>(end - buf));
 }

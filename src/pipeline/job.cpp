@@ -140,7 +140,13 @@ JobOutcome runFit(const FitJob& job) {
     std::unique_ptr<OutputFile> traj, weights, cmds, out;
     std::unique_ptr<CommandsJsonSink> cmd_json;
     ReportWindowsSink report_windows;
-    WindowText text(opt.lead_in_s);  // formats each window's numbers once for the writers below
+    // Formats each window's numbers once for the writers below; which pieces it makes
+    // depends on what is written.
+    WindowText::Parts parts;
+    parts.trajectory = job.to_stdout == StdoutArtefact::none || job.to_stdout == StdoutArtefact::trajectory;
+    parts.commands_csv = job.to_stdout == StdoutArtefact::none || job.to_stdout == StdoutArtefact::commands;
+    parts.commands_json = job.to_stdout == StdoutArtefact::none;
+    WindowText text(opt.lead_in_s, parts);
     std::vector<WindowSink*> sinks{&report_windows};
     std::unique_ptr<WindowSink> s1, s2, s3;
     if (job.to_stdout == StdoutArtefact::none) {

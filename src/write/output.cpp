@@ -150,10 +150,28 @@ OutputFile::~OutputFile() {
     if (owns_ && fd_ >= 0) ::close(fd_);
 }
 
+void OutputFile::write(std::string_view text) {
+    if (buf_.size() + text.size() <= kFlushBytes) {
+        buf_ += text;
+        return;
+    }
+    flush();
+    if (text.size() < kFlushBytes / 2) {
+        buf_ += text;
+        return;
+    }
+    writeAll(text.data(), text.size());
+}
+
 void OutputFile::flush() {
+    writeAll(buf_.data(), buf_.size());
+    buf_.clear();
+}
+
+void OutputFile::writeAll(const char* data, std::size_t size) {
     std::size_t off = 0;
-    while (off < buf_.size()) {
-        ssize_t n = ::write(fd_, buf_.data() + off, buf_.size() - off);
+    while (off < size) {
+        ssize_t n = ::write(fd_, data + off, size - off);
         if (n < 0) {
             if (errno == EINTR) {
                 checkInterrupted();
@@ -163,7 +181,6 @@ void OutputFile::flush() {
         }
         off += static_cast<std::size_t>(n);
     }
-    buf_.clear();
 }
 
 void OutputFile::close() {

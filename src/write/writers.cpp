@@ -1,6 +1,7 @@
 #include "obc/writers.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include "obc/numbers.hpp"
 
@@ -46,39 +47,97 @@ void appendRowValues(std::string& b, const JointVector& v) {
 }
 }  // namespace
 
+namespace {
+
+// A number's text (at most kMaxNumberChars) copied in one fixed-size move: both ends have
+// kNumberRoom bytes of room, and the source is read whole before the destination is written,
+// so the two may overlap.
+inline char* copyNumberText(char* to, const char* from, std::size_t n) {
+    char tmp[32];
+    static_assert(sizeof tmp >= kMaxNumberChars, "a number's text fits");
+    std::memcpy(tmp, from, sizeof tmp);
+    std::memcpy(to, tmp, sizeof tmp);
+    return to + n;
+}
+
+}  // namespace
+
 void WindowText::onWindow(const WindowResult&, const std::vector<SampleOut>& samples) {
-    rows_.clear();
-    offsets_.clear();
-    json_times_.clear();
-    json_offsets_.clear();
-    offsets_.reserve(samples.size() * kPerSample + 1);
-    json_offsets_.reserve(samples.size() + 1);
-    auto put = [&](double v, char sep) {
-        offsets_.push_back(static_cast<std::uint32_t>(rows_.size()));
-        appendNumber(rows_, v);
-        rows_ += sep;
-    };
-    for (const SampleOut& s : samples) {
-        put(s.time_s, ',');
+    format(samples);
+}
+
+void WindowText::format(const std::vector<SampleOut>& samples) {
+    // Room: each number and its separator, and kNumberRoom of scratch after the last.
+    constexpr std::size_t kPerNumber = kMaxNumberChars + 1;
+    const std::size_t n = samples.size();
+    const bool traj = parts_.trajectory, csv = parts_.commands_csv, json = parts_.commands_json;
+    // Without trajectory rows, each row is still formatted there, over the same place.
+    char* const traj0 = traj_.start(traj ? n * 33 * kPerNumber + kNumberRoom : 33 * kPerNumber + kNumberRoom);
+    char* t = traj0;
+    char* c = csv_.start(csv ? n * 9 * kPerNumber + kNumberRoom : 0);
+    char* times = times_.start(json ? n * kPerNumber + kNumberRoom : 0);
+    std::array<char*, kNumArmJoints> a{};
+    for (int j = 0; j < kNumArmJoints; ++j)
+        a[static_cast<std::size_t>(j)] = angles_[static_cast<std::size_t>(j)].start(json ? n * kPerNumber + kNumberRoom : 0);
+
+    for (std::size_t i = 0; i < n; ++i) {
+        const SampleOut& s = samples[i];
+        if (!traj) t = traj0;
+        const char* q = t;
+        t = writeNumber(t, s.time_s);
+        if (csv) c = copyNumberText(c, q, static_cast<std::size_t>(t - q));
+        *t++ = ',';
         for (int j = 0; j < kNumArmJoints; ++j) {
-            const char last = j + 1 == kNumArmJoints ? '\n' : ',';
-            put(s.human(j), ',');
-            put(s.composed(j), ',');
-            const std::size_t reg = rows_.size();
-            put(s.regulated(j), ',');
+            t = writeNumber(t, s.human(j));
+            *t++ = ',';
+            t = writeNumber(t, s.composed(j));
+            *t++ = ',';
+            q = t;
+            t = writeNumber(t, s.regulated(j));
+            std::size_t len = static_cast<std::size_t>(t - q);
+            *t++ = ',';
             if (s.command(j) == s.regulated(j)) {  // the usual case: same value, same text
-                offsets_.push_back(static_cast<std::uint32_t>(rows_.size()));
-                rows_.append(rows_, reg, rows_.size() - reg - 1);
-                rows_ += last;
+                t = copyNumberText(t, q, len);
+                q = t - len;
             } else {
-                put(s.command(j), last);
+                q = t;
+                t = writeNumber(t, s.command(j));
+                len = static_cast<std::size_t>(t - q);
+            }
+            *t++ = j + 1 == kNumArmJoints ? '\n' : ',';
+            if (csv) {
+                *c++ = ',';
+                c = copyNumberText(c, q, len);
+            }
+            if (json) {
+                char*& aj = a[static_cast<std::size_t>(j)];
+                if (i) *aj++ = ',';
+                aj = copyNumberText(aj, q, len);
             }
         }
-        json_offsets_.push_back(static_cast<std::uint32_t>(json_times_.size()));
-        appendNumber(json_times_, lead_in_s_ + s.t_s);
+        if (csv) *c++ = '\n';
+        if (json) {
+            if (i) *times++ = ',';
+            times = writeNumber(times, lead_in_s_ + s.t_s);
+        }
     }
-    offsets_.push_back(static_cast<std::uint32_t>(rows_.size()));
-    json_offsets_.push_back(static_cast<std::uint32_t>(json_times_.size()));
+    traj_.end(traj ? t : traj0);
+    csv_.end(c);
+    times_.end(times);
+    for (int j = 0; j < kNumArmJoints; ++j) angles_[static_cast<std::size_t>(j)].end(a[static_cast<std::size_t>(j)]);
+}
+
+void WindowText::swap(WindowText& other) noexcept {
+    traj_.storage.swap(other.traj_.storage);
+    std::swap(traj_.used, other.traj_.used);
+    csv_.storage.swap(other.csv_.storage);
+    std::swap(csv_.used, other.csv_.used);
+    times_.storage.swap(other.times_.storage);
+    std::swap(times_.used, other.times_.used);
+    for (std::size_t j = 0; j < angles_.size(); ++j) {
+        angles_[j].storage.swap(other.angles_[j].storage);
+        std::swap(angles_[j].used, other.angles_[j].used);
+    }
 }
 
 TrajectoryCsvSink::TrajectoryCsvSink(OutputFile& out, const WindowText& text, bool live)
@@ -95,8 +154,7 @@ TrajectoryCsvSink::TrajectoryCsvSink(OutputFile& out, const WindowText& text, bo
 }
 
 void TrajectoryCsvSink::onWindow(const WindowResult&, const std::vector<SampleOut>&) {
-    out_.buf() += text_.rows();
-    out_.maybeFlush();
+    out_.write(text_.trajectoryRows());
     if (live_) out_.flush();
 }
 
@@ -112,17 +170,8 @@ CommandsCsvSink::CommandsCsvSink(OutputFile& out, const WindowText& text, bool l
     if (live_) out_.flush();
 }
 
-void CommandsCsvSink::onWindow(const WindowResult&, const std::vector<SampleOut>& samples) {
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        std::string& b = out_.buf();
-        b += text_.get(i, WindowText::kTime);
-        for (int j = 0; j < kNumArmJoints; ++j) {
-            b += ',';
-            b += text_.get(i, WindowText::value(j, 3));
-        }
-        b += '\n';
-        out_.maybeFlush();
-    }
+void CommandsCsvSink::onWindow(const WindowResult&, const std::vector<SampleOut>&) {
+    out_.write(text_.commandRows());
     if (live_) out_.flush();
 }
 
@@ -171,20 +220,15 @@ CommandsJsonSink::CommandsJsonSink(const WindowText& text) : text_(text) {
 }
 
 void CommandsJsonSink::onWindow(const WindowResult&, const std::vector<SampleOut>& samples) {
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        const char* sep = first_ ? "" : ",";
-        std::string& tb = times_->buf();
-        tb += sep;
-        tb += text_.jsonTime(i);
-        for (int j = 0; j < kNumArmJoints; ++j) {
-            std::string& ab = angles_[static_cast<std::size_t>(j)]->buf();
-            ab += sep;
-            ab += text_.get(i, WindowText::value(j, 3));
-        }
-        first_ = false;
-    }
-    times_->maybeFlush();
-    for (auto& a : angles_) a->maybeFlush();
+    if (samples.empty()) return;
+    auto add = [&](OutputFile& list, std::string_view text) {
+        if (!first_) list.buf() += ',';
+        list.write(text);
+        list.maybeFlush();
+    };
+    add(*times_, text_.jsonTimes());
+    for (int j = 0; j < kNumArmJoints; ++j) add(*angles_[static_cast<std::size_t>(j)], text_.jsonAngles(j));
+    first_ = false;
 }
 
 void CommandsJsonSink::writeTo(OutputFile& out) {

@@ -211,6 +211,34 @@ TEST_CASE("appendNumber: random bit patterns over the whole range", "[numbers]")
     run.report("random bits");
 }
 
+TEST_CASE("writeNumber: the same text in place, within kMaxNumberChars", "[numbers]") {
+    const long n = caseCount();
+    std::mt19937_64 rng(0x776e);
+    std::size_t longest = 0;
+    long mismatches = 0, too_long = 0, scratch_overrun = 0;
+    auto check = [&](double v) {
+        char buf[kNumberRoom + 8];
+        std::memset(buf, '#', sizeof buf);
+        char* end = writeNumber(buf, v);
+        const auto len = static_cast<std::size_t>(end - buf);
+        std::string appended;
+        appendNumber(appended, v);
+        mismatches += std::string(buf, len) != appended;
+        too_long += len > kMaxNumberChars;
+        longest = std::max(longest, len);
+        // nothing written past the room it asks for
+        for (std::size_t i = kNumberRoom; i < sizeof buf; ++i) scratch_overrun += buf[i] != '#';
+    };
+    for (double v : {-2.2250738585072014e-308, -1.2345678901234567e-300, -4.9406564584124654e-324,
+                     -1.2345678901234567e+21, -0.00012345678901234567, -DBL_MAX, 0.0, -0.0})
+        check(v);
+    for (long i = 0; i < n; ++i) check(fromBits(rng()));
+    CHECK(mismatches == 0);
+    CHECK(too_long == 0);
+    CHECK(scratch_overrun == 0);
+    CHECK(longest == kMaxNumberChars);  // the bound is reached: "-2.2250738585072014e-308"
+}
+
 TEST_CASE("appendNumber: random values in [-10, 10] and integers", "[numbers]") {
     const long n = caseCount();
     std::mt19937_64 rng(20240229);

@@ -61,6 +61,8 @@ set(OBC_CORE_SOURCES
   src/pipeline/composer.cpp
   src/pipeline/synth.cpp
   src/pipeline/job.cpp
+  src/pipeline/overlap.cpp
+  src/pipeline/prefetch_reader.cpp
   src/pipeline/plot_hook.cpp
   src/write/output.cpp
   src/write/writers.cpp

@@ -8,7 +8,9 @@ file(GLOB OBC_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/un
 add_library(obc_catch_main OBJECT unit/main.cpp)
 target_link_libraries(obc_catch_main PRIVATE Catch2::Catch2)
 add_executable(obc_unit_tests $<TARGET_OBJECTS:obc_catch_main> ${OBC_UNIT_TEST_SOURCES})
-target_include_directories(obc_unit_tests PRIVATE ${FCCP_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+# (the sources folder too, for the unit tests of internal headers such as pipeline/overlap.hpp)
+target_include_directories(obc_unit_tests PRIVATE ${FCCP_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/unit
+                                                  ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(obc_unit_tests PRIVATE obc_core Catch2::Catch2 nlohmann_json::nlohmann_json
                                              Threads::Threads)
 target_compile_definitions(obc_unit_tests PRIVATE

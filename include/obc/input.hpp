@@ -30,6 +30,9 @@ public:
     /// The path as given ("-" for standard input).
     const std::string& path() const { return path_; }
     bool isStdin() const { return path_ == "-"; }
+    /// A regular file opened by path (not standard input, a pipe, a device or memory): its
+    /// bytes are all there, so reading ahead never waits for a live source.
+    bool isRegularFile() const { return regular_; }
 
     /// Makes at least `n` bytes available (fewer at end of input) without consuming them.
     std::string_view peek(std::size_t n);
@@ -57,6 +60,7 @@ private:
     std::string_view memory_;
     std::string_view memory_all_;
     bool from_memory_ = false;
+    bool regular_ = false;
     std::unique_ptr<char[]> buf_;  // not zero-filled: pages are touched only when read into
     std::size_t cap_ = 0;
     std::size_t begin_ = 0, end_ = 0;

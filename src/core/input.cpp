@@ -33,6 +33,7 @@ std::unique_ptr<InputFile> InputFile::open(const std::string& path) {
         struct stat st {};
         if (::fstat(f->fd_, &st) == 0 && S_ISDIR(st.st_mode))
             throw Error(ExitCode::no_input, "cannot open input '" + path + "': it is a directory");
+        f->regular_ = S_ISREG(st.st_mode);
     }
     f->cap_ = kBufferBytes;
     f->buf_.reset(new char[f->cap_]);

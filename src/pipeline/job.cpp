@@ -4,8 +4,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <condition_variable>
-#include <deque>
 #include <exception>
 #include <cstdio>
 #include <mutex>
@@ -17,114 +15,10 @@
 #include "obc/plot_hook.hpp"
 #include "obc/report.hpp"
 #include "obc/writers.hpp"
+#include "overlap.hpp"
+#include "prefetch_reader.hpp"
 
 namespace obc {
-
-namespace {
-
-/// The pipeline in two halves that overlap: reading, parsing, IK and the Composer (fit, PI,
-/// limits) on a second thread, the writers on this one. Finished windows pass through a queue
-/// of bounded length, so memory stays bounded; an error on either side stops both and is
-/// rethrown here. The writers see exactly the windows, in the order, of a run on one thread.
-struct WindowPacket {
-    bool empty_run = false;
-    WindowResult window;
-    std::vector<SampleOut> samples;
-    EmptyWindows empty;
-};
-
-class WindowQueue final : public WindowSink {
-public:
-    static constexpr std::size_t kMaxWindows = 8;
-    void onWindow(const WindowResult& w, const std::vector<SampleOut>& samples) override {
-        WindowPacket p;
-        p.window = w;
-        p.samples = samples;
-        push(std::move(p));
-    }
-    void onEmpty(const EmptyWindows& e) override {
-        WindowPacket p;
-        p.empty_run = true;
-        p.empty = e;
-        push(std::move(p));
-    }
-    void push(WindowPacket&& p) {
-        std::unique_lock<std::mutex> lock(m_);
-        changed_.wait(lock, [&] { return queue_.size() < kMaxWindows || stop_; });
-        if (stop_) throw Interrupted();  // the writing side failed; unwinds the reading side
-        queue_.push_back(std::move(p));
-        changed_.notify_all();
-    }
-    /// False when the reading side has finished and everything was taken.
-    bool pop(WindowPacket& p) {
-        std::unique_lock<std::mutex> lock(m_);
-        changed_.wait(lock, [&] { return !queue_.empty() || done_; });
-        if (queue_.empty()) return false;
-        p = std::move(queue_.front());
-        queue_.pop_front();
-        changed_.notify_all();
-        return true;
-    }
-    void finish(std::exception_ptr failure) {
-        std::lock_guard<std::mutex> lock(m_);
-        done_ = true;
-        failure_ = failure;
-        changed_.notify_all();
-    }
-    void stop() {
-        std::lock_guard<std::mutex> lock(m_);
-        stop_ = true;
-        changed_.notify_all();
-    }
-    std::exception_ptr failure() {
-        std::lock_guard<std::mutex> lock(m_);
-        return failure_;
-    }
-
-private:
-    std::mutex m_;
-    std::condition_variable changed_;
-    std::deque<WindowPacket> queue_;
-    bool done_ = false, stop_ = false;
-    std::exception_ptr failure_;
-};
-
-void runOverlapped(AngleStream& stream, const PipelineOptions& opt,
-                   const std::vector<WindowSink*>& sinks, RunTotals& totals) {
-    WindowQueue queue;
-    std::thread producer([&] {
-        std::exception_ptr failure;
-        try {
-            Composer composer(opt, {&queue});
-            AngleSample s;
-            while (stream.next(s)) composer.add(s);
-            composer.finish();
-            totals = composer.totals();
-        } catch (...) {
-            failure = std::current_exception();
-        }
-        queue.finish(failure);
-    });
-    try {
-        WindowPacket p;
-        while (queue.pop(p)) {
-            for (WindowSink* sink : sinks) {
-                if (p.empty_run)
-                    sink->onEmpty(p.empty);
-                else
-                    sink->onWindow(p.window, p.samples);
-            }
-        }
-    } catch (...) {
-        queue.stop();
-        producer.join();
-        throw;
-    }
-    producer.join();
-    if (auto failure = queue.failure()) std::rethrow_exception(failure);
-}
-
-}  // namespace
 
 JobOutcome runFit(const FitJob& job) {
     const PipelineOptions& opt = job.options;
@@ -134,7 +28,14 @@ JobOutcome runFit(const FitJob& job) {
     rep.input_path = in->name();
     rep.options = opt;
     auto reader = openReader(*in, opt.reader, &rep.detected_by);
-    AngleStream stream(*reader, in->name(), opt);
+    // With a core to spare, the rest of the pipeline is split between two threads (see
+    // runOverlapped), and a regular file's reader runs ahead on a third, in batches of frames.
+    // Standard input is read on one thread, and other live sources without reading ahead,
+    // so that their frames go straight through.
+    const bool overlap = job.overlap && !in->isStdin();
+    std::unique_ptr<PrefetchReader> ahead;
+    if (overlap && in->isRegularFile()) ahead = std::make_unique<PrefetchReader>(*reader);
+    AngleStream stream(ahead ? static_cast<FrameReader&>(*ahead) : *reader, in->name(), opt);
 
     std::unique_ptr<OutputDir> dir;
     std::unique_ptr<OutputFile> traj, weights, cmds, out;
@@ -147,7 +48,8 @@ JobOutcome runFit(const FitJob& job) {
     parts.commands_csv = job.to_stdout == StdoutArtefact::none || job.to_stdout == StdoutArtefact::commands;
     parts.commands_json = job.to_stdout == StdoutArtefact::none;
     WindowText text(opt.lead_in_s, parts);
-    std::vector<WindowSink*> sinks{&report_windows};
+    bool text_used = false;
+    std::vector<WindowSink*> sinks{&report_windows};  // besides `text`, which comes first
     std::unique_ptr<WindowSink> s1, s2, s3;
     if (job.to_stdout == StdoutArtefact::none) {
         dir = std::make_unique<OutputDir>(job.output_dir);
@@ -158,25 +60,33 @@ JobOutcome runFit(const FitJob& job) {
         s2 = std::make_unique<WeightsCsvSink>(*weights, opt.library.size());
         s3 = std::make_unique<CommandsCsvSink>(*cmds, text, false);
         cmd_json = std::make_unique<CommandsJsonSink>(text);
-        sinks.insert(sinks.end(), {&text, s1.get(), s2.get(), s3.get(), cmd_json.get()});
+        sinks.insert(sinks.end(), {s1.get(), s2.get(), s3.get(), cmd_json.get()});
+        text_used = true;
     } else {
         out = OutputFile::standardOutput();
         if (job.to_stdout == StdoutArtefact::commands)
             s1 = std::make_unique<CommandsCsvSink>(*out, text, true);
         else if (job.to_stdout == StdoutArtefact::trajectory)
             s1 = std::make_unique<TrajectoryCsvSink>(*out, text, true);
-        if (s1) sinks.insert(sinks.end(), {&text, s1.get()});
+        if (s1) {
+            sinks.push_back(s1.get());
+            text_used = true;
+        }
     }
 
-    if (job.overlap && !in->isStdin()) {
-        runOverlapped(stream, opt, sinks, rep.totals);
+    if (overlap) {
+        runOverlapped(stream, opt, text_used ? &text : nullptr, sinks, rep.totals);
     } else {
-        Composer composer(opt, sinks);
+        std::vector<WindowSink*> all;
+        if (text_used) all.push_back(&text);
+        all.insert(all.end(), sinks.begin(), sinks.end());
+        Composer composer(opt, all);
         AngleSample s;
         while (stream.next(s)) composer.add(s);
         composer.finish();
         rep.totals = composer.totals();
     }
+    ahead.reset();  // its thread is done with the reader
     rep.reader = reader->info();
     rep.input = stream.stats();
 

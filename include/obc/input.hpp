@@ -10,7 +10,11 @@
 namespace obc {
 
 /// An input file or standard input ("-"), read with read(2) through one fixed buffer.
-/// Reading from a pipe returns data as soon as it arrives, so live pipelines work.
+/// Reading from a pipe returns data as soon as it arrives, so live pipelines work. A regular
+/// file of 1 MiB or more is mapped into memory instead and viewed through a window of the
+/// same size (no copying; the pages already read are let go as the window moves on, so
+/// memory stays bounded). Such a file is read as it was when opened; should it shrink while
+/// it is read, reading stops with an error instead of the signal the system would send.
 class InputFile {
 public:
     /// Opens `path` ("-" for standard input). Throws Error(no_input) when it cannot be opened.
@@ -40,7 +44,7 @@ public:
     /// pipe is not kept waiting for n bytes.
     std::string_view peekLines(std::size_t lines, std::size_t n);
     /// The unconsumed bytes currently buffered.
-    std::string_view buffered() const { return {buf_.get() + begin_, end_ - begin_}; }
+    std::string_view buffered() const { return {base_ + begin_, end_ - begin_}; }
     /// Consumes `n` buffered bytes.
     void consume(std::size_t n) { begin_ += n; }
     /// Reads more bytes into the buffer, keeping the unconsumed ones. Returns false at end of
@@ -51,6 +55,9 @@ public:
     std::uint64_t bytesRead() const { return total_; }
     /// The buffer's capacity [bytes]: the longest line or token the readers accept.
     std::size_t capacity() const { return cap_; }
+    /// Throws Error(io) if a mapped file has shrunk since it was opened (its bytes past the
+    /// new end would read as zeros). Readers call it before blaming the data for NUL bytes.
+    void checkUnchanged() const;
 
 private:
     InputFile() = default;
@@ -62,6 +69,10 @@ private:
     bool from_memory_ = false;
     bool regular_ = false;
     std::unique_ptr<char[]> buf_;  // not zero-filled: pages are touched only when read into
+    const char* base_ = nullptr;   // buf_, or the mapped file
+    std::size_t map_size_ = 0;     // bytes mapped (0: not mapped)
+    std::size_t released_ = 0;     // the mapped bytes before this are let go
+    int map_slot_ = -1;            // in the table the SIGBUS handler looks at
     std::size_t cap_ = 0;
     std::size_t begin_ = 0, end_ = 0;
     bool eof_ = false;

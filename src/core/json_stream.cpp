@@ -42,6 +42,7 @@ int JsonFrameStream::peekChar() {
 }
 
 void JsonFrameStream::fail(const std::string& what, const std::string& bound) {
+    in_.checkUnchanged();  // a file that shrank reads as zeros: say so rather than blame them
     throwDataError(in_.name(), line_, what, "", bound);
 }
 
@@ -100,10 +101,12 @@ void JsonFrameStream::readValue(std::string& out) {
     bool in_string = false;
     for (;;) {
         int c = getChar();
+        if (c < 0) in_.checkUnchanged();
         if (c < 0)
             throwDataError(in_.name(), line_, "JSON value",
                            "cut off (it starts at line " + std::to_string(start_line) + ")",
                            "the file ends inside it", "is the file complete?");
+        if (out.size() >= kMaxLineBytes) in_.checkUnchanged();
         if (out.size() >= kMaxLineBytes)
             throwDataError(in_.name(), start_line, "JSON value",
                            "longer than " + std::to_string(kMaxLineBytes) + " bytes",

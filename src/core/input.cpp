@@ -36,6 +36,7 @@ constexpr int kMapSlots = 64;  // more files mapped at once are read instead
 MapSlot g_map_slots[kMapSlots];
 struct sigaction g_previous_sigbus;
 std::once_flag g_sigbus_installed;
+std::uintptr_t g_page_bytes = 4096;  // set before the handler is installed (sysconf is not for handlers)
 
 void onSigbus(int sig, siginfo_t* info, void* context) {
     const auto addr = reinterpret_cast<std::uintptr_t>(info->si_addr);
@@ -43,7 +44,7 @@ void onSigbus(int sig, siginfo_t* info, void* context) {
         const std::uintptr_t begin = slot.begin.load(std::memory_order_acquire);
         const std::uintptr_t end = slot.end.load(std::memory_order_acquire);
         if (begin == 0 || addr < begin || addr >= end) continue;
-        const std::uintptr_t page = addr & ~static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE) - 1);
+        const std::uintptr_t page = addr & ~(g_page_bytes - 1);
         ::mmap(reinterpret_cast<void*>(page), end - page, PROT_READ,
                MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED, -1, 0);
         slot.shrank.store(true, std::memory_order_release);
@@ -63,6 +64,7 @@ void onSigbus(int sig, siginfo_t* info, void* context) {
 }
 
 void installSigbusHandler() {
+    g_page_bytes = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
     struct sigaction sa {};
     sa.sa_sigaction = onSigbus;
     sa.sa_flags = SA_SIGINFO;
@@ -88,7 +90,7 @@ bool mapFile(int fd, std::uint64_t size, const char*& base, int& slot_index) {
         return false;
     }
     ::madvise(m, length, MADV_SEQUENTIAL);
-    const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const std::uintptr_t page = g_page_bytes;
     MapSlot& slot = g_map_slots[free_slot];
     slot.shrank.store(false);
     slot.end.store((reinterpret_cast<std::uintptr_t>(m) + length + page - 1) & ~(page - 1));
@@ -176,7 +178,7 @@ bool InputFile::fill() {
         checkUnchanged();
         if (end_ - begin_ >= cap_) return false;  // full: the caller's line or token is too long
         if (begin_ - released_ >= kReleaseBytes) {  // let go of the pages read
-            const std::size_t upto = begin_ & ~static_cast<std::size_t>(::sysconf(_SC_PAGESIZE) - 1);
+            const std::size_t upto = begin_ & ~static_cast<std::size_t>(g_page_bytes - 1);
             ::madvise(const_cast<char*>(base_) + released_, upto - released_, MADV_DONTNEED);
             released_ = upto;
         }

@@ -18,7 +18,7 @@ struct FitJob {
     std::string output_dir;   ///< the result folder (ignored with to_stdout)
     StdoutArtefact to_stdout = StdoutArtefact::none;
     bool plots = false;       ///< also write plots/ and report.html
-    bool overlap = false;     ///< read and IK on a second thread (a file input, spare cores)
+    bool overlap = false;     ///< reading ahead, fitting and writing on threads of their own (spare cores)
     PipelineOptions options;
 };
 

@@ -259,12 +259,7 @@ public:
         while (stream_->next(text, line)) {
             const long long index = index_++;
             parseAzureFrame(text, stream_->name(), line, index, joint_count_, frame_);
-            if (have_time_ && frame_.time_s < last_time_) {
-                ++info_.skipped["timestamp_usec lower than the frame before"];
-                continue;
-            }
-            have_time_ = true;
-            last_time_ = frame_.time_s;
+            if (!time_.accept(frame_.time_s, info_, "timestamp_usec lower than the frame before")) continue;
             clearFrame(out);
             out.time_s = frame_.time_s;
             out.line = line;
@@ -299,8 +294,8 @@ private:
     std::size_t joint_count_ = 0;
     std::string body_;
     long long index_ = 0, gaps_ = 0;
-    bool have_time_ = false, done_ = false;
-    double last_time_ = 0.0;
+    ForwardTime time_;
+    bool done_ = false;
 };
 
 bool sniff(std::string_view head) {

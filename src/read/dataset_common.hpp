@@ -58,6 +58,28 @@ void clearFrame(Frame& f);
 
 /// Frame rate from --rate, or the format's default.
 double rateOrDefault(const ReaderOptions& o, double default_hz);
+/// ReaderInfo::units for formats timed by counting frames: "m; time = frame number / 30 Hz
+/// (default)". `counter` names what is counted ("frame number", "frame index").
+std::string frameCountUnits(const char* counter, double rate_hz, const ReaderOptions& o);
+
+/// The dataset readers' rule for time: a frame whose time is below the last one accepted is
+/// skipped, and counted in the report under `reason`.
+class ForwardTime {
+public:
+    bool accept(double time_s, ReaderInfo& info, const char* reason) {
+        if (have_ && time_s < last_s_) {
+            ++info.skipped[reason];
+            return false;
+        }
+        have_ = true;
+        last_s_ = time_s;
+        return true;
+    }
+
+private:
+    bool have_ = false;
+    double last_s_ = 0.0;  // [s]
+};
 
 /// Warnings for options that a format ignores.
 void warnUnusedOptions(const ReaderOptions& o, ReaderInfo& info, bool uses_rate, bool uses_user,

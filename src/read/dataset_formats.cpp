@@ -120,6 +120,11 @@ double rateOrDefault(const ReaderOptions& o, double default_hz) {
     return default_hz;
 }
 
+std::string frameCountUnits(const char* counter, double rate_hz, const ReaderOptions& o) {
+    return std::string("m; time = ") + counter + " / " + formatNumber(rate_hz) + " Hz" +
+           (o.rate_hz > 0.0 ? " (--rate)" : " (default)");
+}
+
 void warnUnusedOptions(const ReaderOptions& o, ReaderInfo& info, bool uses_rate, bool uses_user,
                        bool uses_body, bool uses_hand_joint) {
     if (!uses_rate && o.rate_hz > 0.0)

@@ -27,8 +27,7 @@ public:
         : lines_(in), map_(kinect1Mapping(o.hand_joint)), rate_(rateOrDefault(o, kDefaultRate)) {
         info_.format = "kinect1-sdk";
         info_.axes = kKinectAxes;
-        info_.units = "m; time = frame number / " + formatNumber(rate_) + " Hz" +
-                      (o.rate_hz > 0.0 ? " (--rate)" : " (default)");
+        info_.units = frameCountUnits("frame number", rate_, o);
         describeMapping(map_, info_);
         warnUnusedOptions(o, info_, true, false, false, true);
     }

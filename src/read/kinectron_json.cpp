@@ -129,12 +129,7 @@ public:
                 ++info_.skipped["body not tracked (tracked: false)"];
                 continue;
             }
-            if (have_time_ && frame_.time_s < last_time_) {
-                ++info_.skipped["record_timestamp lower than the frame before"];
-                continue;
-            }
-            have_time_ = true;
-            last_time_ = frame_.time_s;
+            if (!time_.accept(frame_.time_s, info_, "record_timestamp lower than the frame before")) continue;
             clearFrame(out);
             out.time_s = frame_.time_s;
             out.line = line;
@@ -156,8 +151,7 @@ private:
     KinectronFrame frame_;
     std::string body_;
     long long index_ = 0;
-    bool have_time_ = false;
-    double last_time_ = 0.0;
+    ForwardTime time_;
 };
 
 bool sniff(std::string_view head) {

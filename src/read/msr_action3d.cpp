@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "dataset_common.hpp"
-#include "obc/numbers.hpp"
 
 namespace obc::dataset {
 
@@ -21,8 +20,7 @@ public:
         : lines_(in), map_(msrMapping(o.hand_joint)), rate_(rateOrDefault(o, kDefaultRate)) {
         info_.format = "msr-action3d";
         info_.axes = kKinectAxes;
-        info_.units = "m; time = frame index / " + formatNumber(rate_) + " Hz" +
-                      (o.rate_hz > 0.0 ? " (--rate)" : " (default)");
+        info_.units = frameCountUnits("frame index", rate_, o);
         describeMapping(map_, info_);
         warnUnusedOptions(o, info_, true, false, false, true);
     }

@@ -141,8 +141,7 @@ public:
         : map_(kinect2Mapping(o.hand_joint)), rate_(rateOrDefault(o, kDefaultRate)) {
         info_.format = "ntu-skeleton";
         info_.axes = kKinectAxes;
-        info_.units = "m; time = frame index / " + formatNumber(rate_) + " Hz" +
-                      (o.rate_hz > 0.0 ? " (--rate)" : " (default)");
+        info_.units = frameCountUnits("frame index", rate_, o);
         describeMapping(map_, info_);
         warnUnusedOptions(o, info_, true, false, true, true);
 

@@ -250,13 +250,8 @@ private:
     }
 
     bool deliver(const Frame& f, Frame& out) {
-        if (have_time_ && f.time_s < last_time_) {
-            ++info_.skipped["time lower than the frame before"];
-            return false;
-        }
+        if (!time_.accept(f.time_s, info_, "time lower than the frame before")) return false;
         if (f.present != kAllJointMask) ++incomplete_;
-        have_time_ = true;
-        last_time_ = f.time_s;
         out = f;
         return true;
     }
@@ -301,8 +296,8 @@ private:
     std::deque<Frame> ready_;
     bool pending_active_ = false;
     bool seen_head_ = false, leading_fragment_ = false;
-    bool have_time_ = false, user_seen_ = false;
-    double last_time_ = 0.0;
+    ForwardTime time_;
+    bool user_seen_ = false;
     long long incomplete_ = 0, ignored_rows_ = 0;
     std::vector<std::string> ignored_examples_;
     std::set<long long> other_users_;

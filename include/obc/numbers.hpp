@@ -13,6 +13,9 @@ enum class ParseStatus { ok, empty, not_a_number, out_of_range };
 /// give out_of_range.
 ParseStatus parseDouble(std::string_view text, double& out);
 
+/// The end of the run of ASCII digits that starts at p (p itself when there is none).
+const char* skipDigits(const char* p, const char* end);
+
 /// Parses a whole field as a signed 64-bit integer.
 ParseStatus parseInt(std::string_view text, long long& out);
 

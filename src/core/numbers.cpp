@@ -936,6 +936,12 @@ ParseStatus parseDoubleSlow(std::string_view text, double& out) {
 
 }  // namespace
 
+const char* skipDigits(const char* p, const char* end) {
+    while (end - p >= 8 && allEightDigits(load8(p))) p += 8;
+    while (p != end && isDigit(*p)) ++p;
+    return p;
+}
+
 ParseStatus parseDouble(std::string_view text, double& out) {
     text = strip(text);
     if (text.empty()) return ParseStatus::empty;

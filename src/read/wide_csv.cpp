@@ -36,20 +36,6 @@ inline bool isBlankChar(char c) {
     return c == ' ' || c == '\t' || c == '\r';
 }
 
-// The end of the run of digits from p (eight at a time while eight remain).
-inline const char* skipDigits(const char* p, const char* end) {
-    while (end - p >= 8) {
-        std::uint64_t v;
-        std::memcpy(&v, p, 8);
-        // a byte is a digit when its high nibble is 3 both as it is and after adding 6
-        const std::uint64_t hi = 0xf0f0f0f0f0f0f0f0u;
-        if (((v & hi) | (((v + 0x0606060606060606u) & hi) >> 4)) != 0x3333333333333333u) break;
-        p += 8;
-    }
-    while (p != end && static_cast<unsigned char>(*p - '0') < 10) ++p;
-    return p;
-}
-
 /// A field that parseDouble would accept as a finite number or NaN, or an empty one; checked
 /// without converting it (the magnitude is not checked).
 bool looksLikeNumber(std::string_view t) {
@@ -129,6 +115,15 @@ WideCsv::WideCsv(InputFile& in, WideCsvSchema schema, ReaderInfo& info)
                        "missing", schema_.required_reason,
                        near.empty() ? "" : "did you mean '" + near + "'?");
     }
+    // What to do with each column, decided once for every row.
+    for (const int slot : column_slot_) {
+        action_.push_back(slot == -1   ? Action::time
+                          : slot == -2 ? Action::ignore
+                          : !schema_.convert.empty() && !schema_.convert[static_cast<std::size_t>(slot)]
+                              ? Action::check
+                              : Action::convert);
+    }
+    commas_.resize(column_slot_.size());
     if (!unknown.empty()) {
         std::string list;
         for (std::size_t i = 0; i < unknown.size() && i < 8; ++i)
@@ -186,18 +181,6 @@ bool WideCsv::next(double& time_s, double* slots, std::int64_t& line) {
     const std::size_t nslots = schema_.slot_names.size();
     for (std::size_t s = 0; s < nslots; ++s) slots[s] = std::numeric_limits<double>::quiet_NaN();
     const std::size_t ncols = column_slot_.size();
-    if (action_.size() != ncols) {  // once: what to do with each column
-        action_.clear();
-        for (std::size_t c = 0; c < ncols; ++c) {
-            const int slot = column_slot_[c];
-            action_.push_back(slot == -1   ? Action::time
-                              : slot == -2 ? Action::ignore
-                              : !schema_.convert.empty() && !schema_.convert[static_cast<std::size_t>(slot)]
-                                  ? Action::check
-                                  : Action::convert);
-        }
-        commas_.resize(ncols);
-    }
     // A row of ncols fields has ncols - 1 commas; one more is enough to know it has too many.
     const std::size_t ncommas = findCommas(row.data(), row.size(), commas_.data(), ncols);
     const char* const base = row.data();

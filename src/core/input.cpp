@@ -106,6 +106,7 @@ std::unique_ptr<InputFile> InputFile::open(const std::string& path) {
     std::unique_ptr<InputFile> f(new InputFile());
     f->path_ = path;
     f->name_ = path == "-" ? "<stdin>" : path;
+    std::uint64_t size = 0;  // [bytes] of a regular file
     if (path == "-") {
         f->fd_ = STDIN_FILENO;
     } else {
@@ -118,13 +119,13 @@ std::unique_ptr<InputFile> InputFile::open(const std::string& path) {
         if (::fstat(f->fd_, &st) == 0 && S_ISDIR(st.st_mode))
             throw Error(ExitCode::no_input, "cannot open input '" + path + "': it is a directory");
         f->regular_ = S_ISREG(st.st_mode);
-        f->cap_ = kBufferBytes;
-        if (f->regular_ && mapFile(f->fd_, static_cast<std::uint64_t>(st.st_size), f->base_, f->map_slot_)) {
-            f->map_size_ = static_cast<std::size_t>(st.st_size);
-            return f;
-        }
+        size = static_cast<std::uint64_t>(st.st_size);
     }
     f->cap_ = kBufferBytes;
+    if (f->regular_ && mapFile(f->fd_, size, f->base_, f->map_slot_)) {
+        f->map_size_ = static_cast<std::size_t>(size);
+        return f;
+    }
     f->buf_.reset(new char[f->cap_]);
     f->base_ = f->buf_.get();
     return f;

@@ -45,9 +45,6 @@ void appendRowValues(std::string& b, const JointVector& v) {
         appendNumber(b, v(j));
     }
 }
-}  // namespace
-
-namespace {
 
 // A number's text (at most kMaxNumberChars) copied in one fixed-size move: both ends have
 // kNumberRoom bytes of room, and the source is read whole before the destination is written,
@@ -128,16 +125,10 @@ void WindowText::format(const std::vector<SampleOut>& samples) {
 }
 
 void WindowText::swap(WindowText& other) noexcept {
-    traj_.storage.swap(other.traj_.storage);
-    std::swap(traj_.used, other.traj_.used);
-    csv_.storage.swap(other.csv_.storage);
-    std::swap(csv_.used, other.csv_.used);
-    times_.storage.swap(other.times_.storage);
-    std::swap(times_.used, other.times_.used);
-    for (std::size_t j = 0; j < angles_.size(); ++j) {
-        angles_[j].storage.swap(other.angles_[j].storage);
-        std::swap(angles_[j].used, other.angles_[j].used);
-    }
+    std::swap(traj_, other.traj_);
+    std::swap(csv_, other.csv_);
+    std::swap(times_, other.times_);
+    std::swap(angles_, other.angles_);
 }
 
 TrajectoryCsvSink::TrajectoryCsvSink(OutputFile& out, const WindowText& text, bool live)

@@ -132,7 +132,7 @@ private:
         return t;
     }
 
-    std::unique_ptr<WindowText> settings_;  // a copy of its settings: the writers. one changes as they write
+    std::unique_ptr<WindowText> settings_;  // own copy: the writers change theirs as they write
     std::size_t formatted_ahead_ = 0;
     std::mutex m_;
     std::condition_variable changed_;

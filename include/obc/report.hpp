@@ -20,6 +20,7 @@ namespace obc {
 class ReportWindowsSink final : public WindowSink {
 public:
     ReportWindowsSink();
+    ~ReportWindowsSink() override;
     void onWindow(const WindowResult& w, const std::vector<SampleOut>& samples) override;
     void onEmpty(const EmptyWindows& e) override;
     OutputFile& json() { return *json_; }
@@ -29,7 +30,9 @@ public:
     long long emptyRuns() const { return empty_runs_; }
 
 private:
+    struct Entry;  ///< one window's report.json entry, reused: only its values change
     std::unique_ptr<OutputFile> json_, empty_json_, text_;
+    std::unique_ptr<Entry> entry_;
     long long windows_ = 0, empty_runs_ = 0;
 };
 

@@ -55,6 +55,19 @@ skip() { echo "SKIP: $*"; exit 77; }
 need_real_data() {
   [ -d "$OBC_REAL_DATA_DIR" ] || skip "real recordings not found at $OBC_REAL_DATA_DIR"
 }
+# kinect_recordings: the Kinect-era recordings of the real data folder into the array
+# RECORDINGS (Kinectron JSON, MSR Action3D, NTU RGB+D, UTKinect), and MSR a11_s01_e01 (a fast
+# arm wave) into A11; fails the test when fewer than 10 are there.
+kinect_recordings() {
+  local R=$OBC_REAL_DATA_DIR f
+  RECORDINGS=()
+  for f in "$R"/kinectron_kinect2_json/*.json "$R"/msr_action3d/*_skeleton3D.txt "$R"/ntu_rgbd/*.skeleton \
+           "$R"/utkinect_action3d/joints_*.txt; do
+    [ -f "$f" ] && RECORDINGS+=("$f")
+  done
+  [ "${#RECORDINGS[@]}" -ge 10 ] && pass || fail "only ${#RECORDINGS[@]} recordings found"
+  A11=$(ls "$R"/msr_action3d/*a11_s01_e01* | head -1)
+}
 
 finish() {
   if [ "$failures" -gt 0 ]; then

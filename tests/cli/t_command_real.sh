@@ -4,19 +4,14 @@
 # the no-load case with an unbounded acceleration.
 need_real_data
 CHECK="python3 $OBC_SOURCE_DIR/tests/cli/check_commands.py"
-R=$OBC_REAL_DATA_DIR
-n=0
-for f in "$R"/kinectron_kinect2_json/*.json "$R"/msr_action3d/*_skeleton3D.txt "$R"/ntu_rgbd/*.skeleton \
-         "$R"/utkinect_action3d/joints_*.txt; do
-  [ -f "$f" ] || continue
+kinect_recordings
+for f in "${RECORDINGS[@]}"; do
   out=res-$(basename "$f")
   run "$OBC" fit "$f" -o "$out" -q
   expect_status 0
   if $CHECK "$out" > check.out 2>&1; then pass; else fail "$f: $(head -5 check.out)"; fi
-  n=$((n + 1))
 done
-[ "$n" -ge 10 ] && pass || fail "only $n recordings found"
-A=$(ls "$R"/msr_action3d/*a11_s01_e01* | head -1)
+A=$A11
 run "$OBC" fit "$A" -o a11-auto -q --tempo auto
 expect_status 0
 if $CHECK a11-auto > check.out 2>&1; then pass; else fail "a11 --tempo auto: $(head -5 check.out)"; fi

@@ -5,19 +5,14 @@
 need_real_data
 python3 -c 'import yaml' 2>/dev/null || skip "python3-yaml is not installed (scripts/setup --test-deps)"
 CHECK="python3 $OBC_SOURCE_DIR/tests/cli/check_playback.py"
-R=$OBC_REAL_DATA_DIR
-n=0
-for f in "$R"/kinectron_kinect2_json/*.json "$R"/msr_action3d/*_skeleton3D.txt "$R"/ntu_rgbd/*.skeleton \
-         "$R"/utkinect_action3d/joints_*.txt; do
-  [ -f "$f" ] || continue
+kinect_recordings
+for f in "${RECORDINGS[@]}"; do
   out=kf-$(basename "$f")
   run "$OBC" fit "$f" -o "$out" -q --outputs commands,motion,keyframes,ros --keyframes 1
   expect_status 0
   if $CHECK "$out" --tol 1 > check.out 2>&1; then pass; else fail "$f: $(tail -5 check.out)"; fi
-  n=$((n + 1))
 done
-[ "$n" -ge 10 ] && pass || fail "only $n recordings found"
-A=$(ls "$R"/msr_action3d/*a11_s01_e01* | head -1)
+A=$A11
 run "$OBC" fit "$A" -o a11-every -q --outputs commands,motion,ros --tempo auto
 expect_status 0
 if $CHECK a11-every > check.out 2>&1; then pass; else fail "a11 at the command rate: $(tail -5 check.out)"; fi

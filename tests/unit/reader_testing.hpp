@@ -27,13 +27,16 @@ struct Read {
     ReaderInfo info;
 };
 
-inline Read drain(const FormatSpec& spec, InputFile& in, const ReaderOptions& o) {
-    auto r = spec.make(in, o);
+inline Read drain(FrameReader& r) {
     Read out;
     Frame f;
-    while (r->next(f)) out.frames.push_back(f);
-    out.info = r->info();
+    while (r.next(f)) out.frames.push_back(f);
+    out.info = r.info();
     return out;
+}
+
+inline Read drain(const FormatSpec& spec, InputFile& in, const ReaderOptions& o) {
+    return drain(*spec.make(in, o));
 }
 
 /// A format under test, reading texts under the file name `file`.
@@ -53,6 +56,15 @@ struct FormatUnderTest {
         auto in = InputFile::open(path);
         return read(*in, o);
     }
+    /// Reads `in` as `obc fit` does, through openReader: its content must be recognised as
+    /// this format.
+    Read detect(InputFile& in, const ReaderOptions& o = {}) const {
+        auto r = openReader(in, o);
+        CHECK(r->info().detected_by == "content");
+        Read out = drain(*r);
+        CHECK(out.info.format == format);
+        return out;
+    }
     /// What the DataError of reading `text` says (the test fails when there is none).
     DataErrorInfo error(const std::string& text, const ReaderOptions& o = {}) const {
         try {
@@ -64,6 +76,15 @@ struct FormatUnderTest {
         return {};
     }
 };
+
+/// The header rostopic echo -p writes for a tf2_msgs/TFMessage of one transform.
+inline const std::string kRosTfCsvHeader =
+    "%time,field.transforms0.header.seq,field.transforms0.header.stamp,"
+    "field.transforms0.header.frame_id,field.transforms0.child_frame_id,"
+    "field.transforms0.transform.translation.x,field.transforms0.transform.translation.y,"
+    "field.transforms0.transform.translation.z,field.transforms0.transform.rotation.x,"
+    "field.transforms0.transform.rotation.y,field.transforms0.transform.rotation.z,"
+    "field.transforms0.transform.rotation.w\n";
 
 inline const Vec3& at(const Frame& f, Joint j) { return f.joints[static_cast<std::size_t>(j)]; }
 inline double deg(double rad) { return rad * 180.0 / M_PI; }

@@ -91,14 +91,7 @@ Capture makeCapture(std::uint64_t seed, int frames) {
 
 Read readText(const std::string& text, ReaderOptions o = {}) {
     auto in = InputFile::fromMemory(text, "<mediapipe test>");
-    auto r = openReader(*in, o);
-    CHECK(r->info().detected_by == "content");
-    Read out;
-    Frame f;
-    while (r->next(f)) out.frames.push_back(f);
-    out.info = r->info();
-    CHECK(out.info.format == "mediapipe");
-    return out;
+    return testing::FormatUnderTest{"mediapipe", "<mediapipe test>"}.detect(*in, o);
 }
 
 void checkRoundTrip(const Read& r, const Capture& c) {

@@ -122,14 +122,7 @@ Capture makeCapture(std::uint64_t seed, std::vector<long long> numbers) {
 
 Read readFolder(const std::string& path, ReaderOptions o = {}) {
     auto in = InputFile::open(path, true);
-    auto r = openReader(*in, o);
-    CHECK(r->info().detected_by == "content");
-    Read out;
-    Frame f;
-    while (r->next(f)) out.frames.push_back(f);
-    out.info = r->info();
-    CHECK(out.info.format == "openpose");
-    return out;
+    return testing::FormatUnderTest{"openpose", path}.detect(*in, o);
 }
 
 void checkRoundTrip(const Read& r, const Capture& c, double rate_hz) {

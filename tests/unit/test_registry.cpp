@@ -8,6 +8,7 @@
 
 #include "obc/error.hpp"
 #include "obc/reader.hpp"
+#include "reader_testing.hpp"
 
 using namespace obc;
 
@@ -49,13 +50,7 @@ std::string azureSample() {
 }
 
 std::string rosSample() {
-    std::string s =
-        "%time,field.transforms0.header.seq,field.transforms0.header.stamp,"
-        "field.transforms0.header.frame_id,field.transforms0.child_frame_id,"
-        "field.transforms0.transform.translation.x,field.transforms0.transform.translation.y,"
-        "field.transforms0.transform.translation.z,field.transforms0.transform.rotation.x,"
-        "field.transforms0.transform.rotation.y,field.transforms0.transform.rotation.z,"
-        "field.transforms0.transform.rotation.w\n";
+    std::string s = testing::kRosTfCsvHeader;
     const char* names[15] = {"head",       "neck",      "torso",      "left_shoulder",
                              "left_elbow", "left_hand", "right_shoulder", "right_elbow",
                              "right_hand", "left_hip",  "left_knee",  "left_foot",

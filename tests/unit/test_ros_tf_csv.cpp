@@ -19,13 +19,7 @@ const testing::FormatUnderTest reader{"ros-tf-csv", "tf.csv"};
 
 using testing::Read;
 
-const std::string kHeader =
-    "%time,field.transforms0.header.seq,field.transforms0.header.stamp,"
-    "field.transforms0.header.frame_id,field.transforms0.child_frame_id,"
-    "field.transforms0.transform.translation.x,field.transforms0.transform.translation.y,"
-    "field.transforms0.transform.translation.z,field.transforms0.transform.rotation.x,"
-    "field.transforms0.transform.rotation.y,field.transforms0.transform.rotation.z,"
-    "field.transforms0.transform.rotation.w\n";
+const std::string kHeader = testing::kRosTfCsvHeader;
 
 /// openni_tracker's publishing order (its names: left_* is the subject's right).
 const char* const kTracker[15] = {"head",       "neck",           "torso",       "left_shoulder",

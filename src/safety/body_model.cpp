@@ -240,11 +240,21 @@ std::array<ArmPoints, 2> naoArmPoints(const JointVector& q) {
 }
 
 std::array<Vec3, 4> naoLimbDirections(const JointVector& q) {
+    // The x columns of armFrames() alone, with the same products in the same order (the same
+    // bits): the metric asks for them five times a sample.
     std::array<Vec3, 4> out;
     for (int side = 0; side < 2; ++side) {
-        const ArmFrames f = armFrames(q(4 * side), q(4 * side + 1), q(4 * side + 2), q(4 * side + 3));
-        out[2 * side] = f.upper.col(0);
-        out[2 * side + 1] = f.fore.col(0);
+        const double pitch = q(4 * side), roll = q(4 * side + 1), yaw = q(4 * side + 2), elbow = q(4 * side + 3);
+        const double cp = std::cos(pitch), sp = std::sin(pitch);
+        const double cr = std::cos(roll), sr = std::sin(roll);
+        const double cy = std::cos(yaw), sy = std::sin(yaw);
+        const double ce = std::cos(elbow), se = std::sin(elbow);
+        Mat3 upper;
+        upper << cp * cr, -cp * sr, sp,  //
+            sr, cr, 0.0,                 //
+            -sp * cr, sp * sr, cp;
+        out[2 * side] = upper.col(0);
+        out[2 * side + 1] = upper * Vec3(ce, cy * se, sy * se);  // Rx(y) Rz(e) e_x
     }
     return out;
 }

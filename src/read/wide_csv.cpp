@@ -1,6 +1,7 @@
 #include "wide_csv.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -125,7 +126,6 @@ WideCsv::WideCsv(InputFile& in, WideCsvSchema schema, ReaderInfo& info)
                               ? Action::check
                               : Action::convert);
     }
-    commas_.resize(column_slot_.size());
     if (!unknown.empty()) {
         std::string list;
         for (std::size_t i = 0; i < unknown.size() && i < 8; ++i)
@@ -145,16 +145,28 @@ void WideCsv::badField(std::size_t column, std::string_view text, const char* bo
 
 namespace {
 
-// Stores the offsets of the commas in [row, row + size) at `at`, stopping after `limit` of
-// them; returns how many were found.
-std::size_t findCommas(const char* row, std::size_t size, std::uint32_t* at, std::size_t limit) {
-    std::size_t n = 0;
-    for (const char *p = row, *end = row + size; n < limit; ++p) {
-        p = static_cast<const char*>(std::memchr(p, ',', static_cast<std::size_t>(end - p)));
-        if (!p) break;
-        at[n++] = static_cast<std::uint32_t>(p - row);
+/// The end of the plain number (sign, digits, point, exponent; or NaN) that starts at `p`, or
+/// nullptr when the text there is something else (blanks, an empty field, garbage): the quick
+/// path of a checked field, whose end is then its comma.
+const char* plainNumberEnd(const char* p, const char* end) {
+    if (p != end && (*p == '+' || *p == '-')) ++p;
+    if (end - p >= 3 && (p[0] | 0x20) == 'n' && (p[1] | 0x20) == 'a' && (p[2] | 0x20) == 'n') return p + 3;
+    const char* q = skipDigits(p, end);
+    bool digits = q != p;
+    if (q != end && *q == '.') {
+        const char* r = skipDigits(q + 1, end);
+        digits = digits || r != q + 1;
+        q = r;
     }
-    return n;
+    if (!digits) return nullptr;
+    if (q != end && (*q == 'e' || *q == 'E')) {
+        ++q;
+        if (q != end && (*q == '+' || *q == '-')) ++q;
+        const char* r = skipDigits(q, end);
+        if (r == q) return nullptr;
+        q = r;
+    }
+    return q;
 }
 
 }  // namespace
@@ -171,12 +183,29 @@ bool WideCsv::next(double& time_s, double* slots, std::int64_t& line) {
     const std::size_t nslots = schema_.slot_names.size();
     for (std::size_t s = 0; s < nslots; ++s) slots[s] = std::numeric_limits<double>::quiet_NaN();
     const std::size_t ncols = column_slot_.size();
-    // A row of ncols fields has ncols - 1 commas; one more is enough to know it has too many.
-    const std::size_t ncommas = findCommas(row.data(), row.size(), commas_.data(), ncols);
-    const char* const base = row.data();
-    std::size_t from = 0;
+    // Each field is read where it starts: a plain number ending at a comma (or at the row's
+    // end) is taken at once, which finds that comma too; anything else goes the long way,
+    // the comma first and then the field's text (one pass over most rows instead of two).
+    const char* const row_end = row.data() + row.size();
+    const char* from = row.data();
     for (std::size_t c = 0; c < ncols; ++c) {
-        const bool has_comma = c < ncommas;
+        const Action action = action_[c];
+        const char* to = nullptr;
+        double v = 0.0;
+        bool quick = false;
+        if (action == Action::check) {
+            to = plainNumberEnd(from, row_end);
+        } else if (action != Action::ignore) {
+            const auto [ptr, ec] = std::from_chars(from, row_end, v, std::chars_format::general);
+            if (ec == std::errc()) to = ptr;
+        }
+        if (to && (to == row_end || *to == ',')) {
+            quick = true;
+        } else {
+            to = static_cast<const char*>(std::memchr(from, ',', static_cast<std::size_t>(row_end - from)));
+            if (!to) to = row_end;
+        }
+        const bool has_comma = to != row_end;
         if (!has_comma && c + 1 < ncols)
             throwDataError(lines_.input().name(), line, "field count", std::to_string(c + 1),
                            "the header has " + std::to_string(ncols) + " columns",
@@ -185,17 +214,15 @@ bool WideCsv::next(double& time_s, double* slots, std::int64_t& line) {
             throwDataError(lines_.input().name(), line, "field count",
                            "more than " + std::to_string(ncols),
                            "the header has " + std::to_string(ncols) + " columns");
-        const std::size_t to = has_comma ? commas_[c] : row.size();
-        const std::string_view text(base + from, to - from);
+        const std::string_view text(from, static_cast<std::size_t>(to - from));
         from = to + 1;
-        switch (action_[c]) {
+        switch (action) {
             case Action::ignore: break;
             case Action::check:
-                if (!looksLikeNumber(text)) badField(c, text, "expected a number");
+                if (!quick && !looksLikeNumber(text)) badField(c, text, "expected a number");
                 break;
             case Action::time: {
-                double v;
-                const ParseStatus st = parseDouble(text, v);
+                const ParseStatus st = quick ? ParseStatus::ok : parseDouble(text, v);
                 if (st == ParseStatus::empty) badField(c, text, "a time is required in every row");
                 if (st != ParseStatus::ok || !std::isfinite(v))
                     badField(c, text, "must be a finite number of seconds");
@@ -203,8 +230,7 @@ bool WideCsv::next(double& time_s, double* slots, std::int64_t& line) {
                 break;
             }
             case Action::convert: {
-                double v;
-                const ParseStatus st = parseDouble(text, v);
+                const ParseStatus st = quick ? ParseStatus::ok : parseDouble(text, v);
                 if (st == ParseStatus::ok) {
                     if (std::isinf(v)) badField(c, text, "must be finite", "NaN or an empty field marks a missing value");
                     slots[column_slot_[c]] = v;

@@ -43,7 +43,6 @@ private:
     std::vector<bool> has_column_;
     enum class Action : std::uint8_t { time, convert, check, ignore };
     std::vector<Action> action_;          ///< per column, from column_slot_ and the schema
-    std::vector<std::uint32_t> commas_;   ///< per row: where its commas are (scratch)
 };
 
 }  // namespace obc

@@ -498,20 +498,21 @@ CommandKeyWriter::CommandKeyWriter(OutputFile* csv, bool json, bool live) : csv_
 CommandKeyWriter::~CommandKeyWriter() = default;
 
 void CommandKeyWriter::key(double time_s, const JointVector& q) {
-    // Each number is formatted once, for both files.
-    char text[1 + kNumArmJoints][kNumberRoom];
-    std::size_t len[1 + kNumArmJoints];
-    len[0] = static_cast<std::size_t>(writeNumber(text[0], time_s) - text[0]);
-    for (int j = 0; j < kNumArmJoints; ++j)
-        len[j + 1] = static_cast<std::size_t>(writeNumber(text[j + 1], q(j)) - text[j + 1]);
+    // Each number is formatted once, into the CSV row, after its comma; commands.json's lists
+    // take it from there with that comma (but the first key's).
+    char row[(1 + kNumArmJoints) * (kNumberRoom + 1) + 1];
+    const char* from[1 + kNumArmJoints];  // each number, from its comma (the time: no comma)
+    const char* to[1 + kNumArmJoints];
+    char* p = row;
+    for (int i = 0; i <= kNumArmJoints; ++i) {
+        from[i] = p;
+        if (i) *p++ = ',';
+        p = writeNumber(p, i ? q(i - 1) : time_s);
+        to[i] = p;
+    }
+    *p++ = '\n';
     if (csv_) {
-        std::string& b = csv_->buf();
-        b.append(text[0], len[0]);
-        for (int j = 1; j <= kNumArmJoints; ++j) {
-            b += ',';
-            b.append(text[j], len[j]);
-        }
-        b += '\n';
+        csv_->buf().append(row, static_cast<std::size_t>(p - row));
         if (!live_) csv_->maybeFlush();
     }
     if (times_) {
@@ -520,8 +521,9 @@ void CommandKeyWriter::key(double time_s, const JointVector& q) {
             chunk_starts_.push_back(keys_);
         auto add = [&](OutputFile& f, int i) {
             std::string& b = f.buf();
-            if (keys_) b += ',';
-            b.append(text[i], len[i]);
+            if (i == 0 && keys_) b += ',';
+            const char* text = from[i] + (i && !keys_ ? 1 : 0);
+            b.append(text, static_cast<std::size_t>(to[i] - text));
             f.maybeFlush();
         };
         add(*times_, 0);

@@ -3,6 +3,7 @@
 
 #include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "obc/angle_stream.hpp"
@@ -18,7 +19,12 @@ namespace obc {
 
 /// Each window is fitted over its own span widened by blend_s on both sides; with a blend,
 /// the fits of neighbouring windows are cross-faded over the overlap, and a window is passed
-/// on once the next window's fit is known.
+/// on once the next window's fit is known. With a blend, a step of the composed curve that
+/// touches a boundary's cross-fade zone (within blend_s of it) is at most the largest step of
+/// the target clipped to the limits among the samples within blend_s of the later sample, so
+/// the rounding of a corner between sparse samples never makes the curve step across a
+/// boundary further than the target does; after the zone the curve returns to the fit by at
+/// most the target's own largest step (unclipped) per sample beyond the fit's step.
 class Composer {
 public:
     /// `input_name` names the input in data errors.
@@ -45,6 +51,16 @@ private:
     void emit(bool last);
     void advance(double t_s, long long next_window);
     PrimVector primitives(const Pending& w, double t_s) const;
+    struct TargetStep {
+        double t_s = 0.0;
+        JointVector clipped, raw;  // |y_k - y_(k-1)| of the target clipped to the limits, and as it is
+    };
+    /// The target's steps at the samples of held_ up to `horizon_s`.
+    void targetSteps(double horizon_s);
+    /// The largest target steps per joint among the samples within the blend of `t_s`.
+    TargetStep stepBound(double t_s) const;
+    /// Whether the step from from_s to to_s touches a boundary's cross-fade zone.
+    bool inCrossFade(double from_s, double to_s) const;
     double windowStart(long long k) const { return static_cast<double>(k) * opt_.window_s; }
     double windowEnd(long long k) const { return static_cast<double>(k + 1) * opt_.window_s; }
 
@@ -65,6 +81,13 @@ private:
     std::vector<SampleOut> out_;
     bool have_prev_ = false;
     SampleOut prev_;  // the last sample of the previous non-empty window
+    // With a blend: the target's step at each sample, of the samples passed on within the
+    // blend of the last one, then of held_ (targetSteps).
+    std::deque<TargetStep> past_steps_;
+    std::vector<TargetStep> steps_;
+    bool have_target_ = false;
+    JointVector last_target_ = JointVector::Zero();  // the target of the last sample passed on
+    JointVector prev_fit_ = JointVector::Zero();     // the cross-faded fit there, before the bound
 };
 
 }  // namespace obc

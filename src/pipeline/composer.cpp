@@ -237,6 +237,58 @@ void Composer::solve(Pending& w) {
     w.solved = true;
 }
 
+void Composer::targetSteps(double horizon_s) {
+    steps_.clear();
+    JointVector last = last_target_;
+    for (std::size_t k = 0; k < held_.size() && held_[k].s.t_s <= horizon_s; ++k) {
+        const JointVector& y = held_[k].s.human;
+        TargetStep st{held_[k].s.t_s, JointVector::Zero(), JointVector::Zero()};
+        if (k > 0 || have_target_) {  // the very first sample has no step
+            st.raw = (y - last).cwiseAbs();
+            st.clipped = (clipToLimits(y) - clipToLimits(last)).cwiseAbs();
+        }
+        steps_.push_back(st);
+        last = y;
+    }
+}
+
+Composer::TargetStep Composer::stepBound(double t_s) const {
+    const double b = opt_.blend_s;
+    TargetStep bound{t_s, JointVector::Zero(), JointVector::Zero()};
+    auto take = [&](const TargetStep& st) {
+        bound.clipped = bound.clipped.cwiseMax(st.clipped);
+        bound.raw = bound.raw.cwiseMax(st.raw);
+    };
+    for (const TargetStep& st : past_steps_)
+        if (st.t_s >= t_s - b) take(st);
+    for (const TargetStep& st : steps_) {
+        if (st.t_s > t_s + b) break;
+        if (st.t_s >= t_s - b) take(st);
+    }
+    return bound;
+}
+
+bool Composer::inCrossFade(double from_s, double to_s) const {
+    // the first boundary whose zone [kT - b, kT + b] does not end before from_s
+    const double b = opt_.blend_s;
+    const double k = std::max(1.0, std::ceil((from_s - b) / opt_.window_s));
+    return k * opt_.window_s - b <= to_s;
+}
+
+namespace {
+
+/// The value within `bound` of `from` nearest x; |value - from| <= bound holds in double
+/// arithmetic, as a reader of the written numbers computes it.
+double nearestWithin(double x, double from, double bound) {
+    const double d = x - from;
+    if (!(std::abs(d) > bound)) return x;
+    double c = from + std::copysign(bound, d);
+    while (std::abs(c - from) > bound) c = std::nextafter(c, from);
+    return c;
+}
+
+}  // namespace
+
 void Composer::emit(bool last) {
     Pending w = std::move(pending_.front());
     pending_.pop_front();
@@ -256,6 +308,7 @@ void Composer::emit(bool last) {
     res.solution = w.solution;
 
     out_.resize(count);
+    if (b > 0.0 && count > 0) targetSteps(held_[count - 1].s.t_s + b);
     std::array<double, kNumArmJoints> sq_c{}, sq_r{}, sq_m{};
     for (std::size_t i = 0; i < count; ++i) {
         const Held& h = held_[i];
@@ -278,6 +331,27 @@ void Composer::emit(bool last) {
                 const double f = smoothstep((s.t_s - (res.start_s - b)) / (2.0 * b));
                 o.composed = (1.0 - f) * (before->solution.alpha * primitives(*before, s.t_s)) + f * o.composed;
             }
+            // Across a boundary's cross-fade zone the step from the previous sample is at
+            // most the clipped target's own largest step around it; after the zone the curve
+            // returns to the fit at most as fast as the target's angles move (stepBound).
+            const JointVector fit = o.composed;
+            if (i > 0 || have_prev_) {
+                const SampleOut& p = i > 0 ? out_[i - 1] : prev_;
+                const JointVector& from = p.composed;
+                const TargetStep bound = stepBound(s.t_s);
+                const bool zone = inCrossFade(p.t_s, s.t_s);
+                for (int j = 0; j < kNumArmJoints; ++j) {
+                    if (zone) {
+                        o.composed(j) = nearestWithin(fit(j), from(j), bound.clipped(j));
+                    } else if (from(j) != prev_fit_(j)) {
+                        // back towards the fit: the step differs from the fit's own step by at
+                        // most the target's largest step around it
+                        const double moved = fit(j) - prev_fit_(j);
+                        o.composed(j) = nearestWithin(fit(j), from(j) + moved, bound.raw(j));
+                    }
+                }
+            }
+            prev_fit_ = fit;
         }
         o.regulated = opt_.regulator ? pi_.step(o.composed) : o.composed;
         std::array<bool, kNumArmJoints> clipped{}, limited{};
@@ -325,6 +399,13 @@ void Composer::emit(bool last) {
     }
     have_prev_ = true;
     prev_ = out_.back();
+    if (b > 0.0 && count > 0) {
+        for (std::size_t i = 0; i < count; ++i) past_steps_.push_back(steps_[i]);
+        const double keep_from = held_[count - 1].s.t_s - b;
+        while (!past_steps_.empty() && past_steps_.front().t_s < keep_from) past_steps_.pop_front();
+        last_target_ = held_[count - 1].s.human;
+        have_target_ = true;
+    }
     totals_.samples += res.samples;
     ++totals_.windows;
     totals_.windows_truncated += res.solution.status == SolveStatus::truncated;

@@ -1,6 +1,7 @@
 // Tests of src/pipeline/composer.cpp: window membership, composition, PI and limits in order.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "obc/composer.hpp"
 #include "obc/error.hpp"
@@ -153,6 +154,60 @@ TEST_CASE("blended windows are continuous at the boundaries, bounded by the targ
     const auto [plain, step2] = run(0.0);
     CHECK(blended <= step);
     CHECK(plain > 1.5 * step2);  // the same fit without the blend does jump
+}
+
+TEST_CASE("blended fits of sparse, irregular samples step no further than the target itself (seeded)", "[composer]") {
+    // UTKinect-like: frames 0.13 to 0.27 s apart, an elbow that jitters by tenths of a radian
+    // from frame to frame and an ElbowYaw that flips by 3 rad between two frames. The
+    // fidelity preset's penalised B-splines round such corners, which made the curve step
+    // further between two samples than the target did (0.399 against 0.389 rad on
+    // joints_s01_e01). With the blend, every step that touches a boundary's cross-fade zone
+    // (kT - b to kT + b) is at most the clipped target's largest step among the samples
+    // within the blend of the later sample.
+    for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> dt(0.13, 0.27), jitter(-0.25, 0.25);
+        PipelineOptions o = presetOptions("fidelity");
+        o.ik_continuity = false;  // the angles below are the fit's targets as they are
+        Recorder rec;
+        Composer c(o, {&rec});
+        std::vector<AngleSample> in;
+        double t = 0.0;
+        for (int i = 0; t < 30.0; ++i, t += dt(rng)) {
+            AngleSample s = at(t);
+            s.human(3) = -0.8 + 0.3 * std::sin(0.9 * t) + jitter(rng);        // LElbowRoll
+            s.human(2) = (std::fmod(t, 3.1) < 1.6 ? 1.5 : -1.5) + 0.3 * jitter(rng);  // LElbowYaw
+            s.human(4) = 1.0 + 1.5 * std::sin(2.3 * t);  // RShoulderPitch, beyond the limits at times
+            in.push_back(s);
+            c.add(s);
+        }
+        c.finish();
+        std::vector<SampleOut> out;
+        for (const auto& w : rec.samples) out.insert(out.end(), w.begin(), w.end());
+        REQUIRE(out.size() == in.size());
+        double excess = -1.0, sq = 0.0;
+        int zone_steps = 0;
+        for (std::size_t i = 1; i < out.size(); ++i) {
+            sq += (out[i].composed(3) - in[i].human(3)) * (out[i].composed(3) - in[i].human(3));
+            bool zone = false;
+            for (int k = 1; k <= 20; ++k)
+                zone |= in[i - 1].t_s <= k * o.window_s + o.blend_s && in[i].t_s >= k * o.window_s - o.blend_s;
+            if (!zone) continue;
+            ++zone_steps;
+            for (int j = 0; j < kNumArmJoints; ++j) {
+                double own = 0.0;  // computed here from the inputs, as scripts/fidelity does
+                for (std::size_t k = 1; k < in.size(); ++k)
+                    if (std::abs(in[k].t_s - in[i].t_s) <= o.blend_s)
+                        own = std::max(own, std::abs(clipToLimits(in[k].human)(j) - clipToLimits(in[k - 1].human)(j)));
+                excess = std::max(excess, std::abs(out[i].composed(j) - out[i - 1].composed(j)) - own);
+            }
+        }
+        INFO("seed " << seed);
+        CHECK(zone_steps > 40);
+        CHECK(excess <= 0.0);
+        // ... and still follows the target (not a curve that stands still).
+        CHECK(std::sqrt(sq / static_cast<double>(out.size())) < 0.01);
+    }
 }
 
 TEST_CASE("with a blend, every sample is passed on once, in order, windows as without", "[composer]") {

@@ -18,7 +18,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-find_package(ROSBag REQUIRED)  # the rosbag reader (cmake/FindROSBag.cmake)
+find_package(ROSBag REQUIRED)  # the rosbag reader's module (cmake/FindROSBag.cmake)
 
 # Warnings and sanitizers apply to obc's own targets only.
 add_library(obc_warnings INTERFACE)
@@ -61,12 +61,13 @@ add_subdirectory(src/command)
 add_subdirectory(src/safety)
 target_include_directories(obc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(obc_core PUBLIC OBC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(obc_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ROSBag::ROSBag obc_warnings)
+target_link_libraries(obc_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} obc_warnings)
 target_link_libraries(obc_core INTERFACE obc_warnings)
 
 add_subdirectory(src/cli)
 
 install(TARGETS obc RUNTIME DESTINATION bin)
+install(TARGETS obc_rosbag LIBRARY DESTINATION lib/obc)  # where an installed bin/obc looks
 install(FILES man/obc.1 DESTINATION share/man/man1)
 
 if(OBC_BUILD_TESTS)

@@ -11,7 +11,8 @@ add_executable(obc_unit_tests $<TARGET_OBJECTS:obc_catch_main> ${OBC_UNIT_TEST_S
 # (the sources folder too, for the unit tests of internal headers such as pipeline/channel.hpp)
 target_include_directories(obc_unit_tests PRIVATE ${FCCP_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/unit
                                                   ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(obc_unit_tests PRIVATE obc_core Catch2::Catch2 nlohmann_json::nlohmann_json
+# (the rosbag reader linked in: no module to load, see src/read/rosbag_reader.hpp)
+target_link_libraries(obc_unit_tests PRIVATE obc_core obc_rosbag_reader Catch2::Catch2 nlohmann_json::nlohmann_json
                                              Threads::Threads)
 target_compile_definitions(obc_unit_tests PRIVATE
   OBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -47,7 +48,7 @@ foreach(src ${OBC_FUZZ_TARGETS})
   get_filename_component(name ${src} NAME_WE)
   string(REGEX REPLACE "^fuzz_" "" short ${name})
   add_executable(replay_${short} ${src} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
-  target_link_libraries(replay_${short} PRIVATE obc_core obc_cli)
+  target_link_libraries(replay_${short} PRIVATE obc_core obc_cli obc_rosbag_reader)
   string(REPLACE "_" "-" dashed ${short})
   add_test(NAME "fuzz-replay.${dashed}"
            COMMAND replay_${short} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${dashed}

@@ -15,6 +15,7 @@ enum class ExitCode : int {
     usage = 2,         ///< bad command line
     data = 65,         ///< malformed input data (EX_DATAERR)
     no_input = 66,     ///< an input cannot be opened (EX_NOINPUT)
+    unavailable = 69,  ///< a part of obc cannot be loaded: the ROS bag reader (EX_UNAVAILABLE)
     software = 70,     ///< internal error (EX_SOFTWARE): a bug in obc
     cant_create = 73,  ///< an output cannot be created (EX_CANTCREAT)
     io = 74,           ///< read or write failed, disk full (EX_IOERR)

@@ -1,283 +1,101 @@
-// rosbag: ROS 1 bags (`rosbag record /tf`) of openni_tracker's tf2_msgs/TFMessage stream, read
-// with librosbag (plain, bz2 and lz4 chunks) and gathered into frames by TfFrames, the rules of
-// ros-tf-csv. An input that is not a regular file is first copied to a temporary file, since
-// librosbag reads by path.
-#include <fcntl.h>
+// rosbag: ROS 1 bags of openni_tracker's tf stream. The format (detection by the bag's first
+// line, which needs no library) is here; the reader, which needs librosbag, is the module
+// obc-rosbag.so, loaded the first time a bag is opened (rosbag_reader.hpp).
+#include <dlfcn.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
-#include <cstdint>
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <memory>
-#include <optional>
-#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <tf2_msgs/TFMessage.h>
+#include "obc/error.hpp"
+#include "obc/numbers.hpp"
+#include "rosbag_reader.hpp"
 
-#include "dataset_common.hpp"
-#include "tf_frames.hpp"
+// Defined only where the reader's object is linked in (test and fuzz executables).
+extern "C" [[gnu::weak]] const obc::dataset::BagReaderEntry* obc_rosbag_reader();
 
 namespace obc::dataset {
 
 namespace {
 
-/// The file librosbag opens: the input's own path, or a temporary copy deleted afterwards.
-class BagPath {
-public:
-    explicit BagPath(InputFile& in) {
-        if (in.isRegularFile()) {
-            path_ = in.path();
-            return;
+/// The folder of the running executable (/proc/self/exe, symbolic links resolved).
+std::string executableFolder() {
+    std::vector<char> buf(4096);
+    for (;;) {
+        const ssize_t n = ::readlink("/proc/self/exe", buf.data(), buf.size());
+        if (n < 0)
+            throw Error(ExitCode::unavailable, std::string("cannot find the ROS bag reader ") +
+                                                   kBagReaderFile + ": /proc/self/exe: " +
+                                                   std::strerror(errno));
+        if (static_cast<std::size_t>(n) < buf.size()) {
+            const std::string exe(buf.data(), static_cast<std::size_t>(n));
+            const std::size_t slash = exe.rfind('/');
+            return slash == std::string::npos || slash == 0 ? std::string("/") : exe.substr(0, slash);
         }
-        const char* dir = std::getenv("TMPDIR");
-        std::string name = std::string(dir && *dir ? dir : "/tmp") + "/obc-bag-XXXXXX";
-        const int fd = ::mkstemp(name.data());
-        if (fd < 0)
-            throw Error(ExitCode::io, "cannot create a temporary copy of " + in.name() + ": " +
-                                          std::strerror(errno));
-        path_ = name;
-        for (;;) {
-            std::string_view b = in.buffered();
-            if (b.empty()) {
-                if (!in.fill()) break;
-                continue;
-            }
-            while (!b.empty()) {
-                const ssize_t n = ::write(fd, b.data(), b.size());
-                if (n < 0 && errno == EINTR) continue;
-                if (n <= 0) {
-                    const int e = errno;
-                    ::close(fd);
-                    throw Error(ExitCode::io, "cannot copy " + in.name() + " to " + path_ + ": " +
-                                                  std::strerror(e));
-                }
-                in.consume(static_cast<std::size_t>(n));
-                b.remove_prefix(static_cast<std::size_t>(n));
-            }
-        }
-        ::close(fd);
+        buf.resize(buf.size() * 2);
     }
-    ~BagPath() {
-        if (!path_.empty() && copied()) ::unlink(path_.c_str());
-    }
-    BagPath(const BagPath&) = delete;
-    BagPath& operator=(const BagPath&) = delete;
-    const std::string& path() const { return path_; }
-    bool copied() const { return path_.rfind("/obc-bag-") != std::string::npos; }
-
-private:
-    std::string path_;
-};
-
-constexpr const char* kTfTypes[] = {"tf2_msgs/TFMessage", "tf/tfMessage"};  // one definition
-
-/// The fewest bytes a serialized geometry_msgs/TransformStamped takes: seq, stamp, two empty
-/// strings, translation and rotation.
-constexpr std::uint32_t kMinTransformBytes = 4 + 8 + 4 + 4 + 7 * 8;
-
-constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 30;  // rosbag's default is 768 KiB
-
-/// librosbag trusts the lengths a bag gives: a record whose header or data runs past the end of
-/// the file (or of its chunk), a chunk that claims more than kMaxChunkBytes, or an index that
-/// points into the middle of a record would make it allocate or read that much. So the records
-/// (top level, and inside uncompressed chunks) are walked first and their lengths checked.
-void checkBagRecords(const std::string& path, const std::string& name) {
-    std::ifstream f(path, std::ios::binary);
-    f.seekg(0, std::ios::end);
-    const auto size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, f.tellg()));
-    auto bad = [&](std::uint64_t at, const std::string& quantity, std::uint64_t value, const std::string& bound) {
-        throwDataError(name, 0, "the record at byte " + std::to_string(at) + ": " + quantity,
-                       std::to_string(value), bound, "is the bag complete and uncorrupted?");
-    };
-    auto bytes = [&](std::uint64_t at, std::size_t n) {
-        std::string b(n, '\0');
-        f.clear();
-        f.seekg(static_cast<std::streamoff>(at));
-        f.read(b.data(), static_cast<std::streamsize>(n));
-        return b;
-    };
-    auto le = [](const std::string& b, std::size_t at, std::size_t n) {
-        std::uint64_t v = 0;
-        for (std::size_t k = n; k-- > 0;) v = v << 8 | static_cast<unsigned char>(b[at + k]);
-        return v;
-    };
-    std::set<std::uint64_t> starts;
-    std::vector<std::uint64_t> refs;  // index_pos and chunk_pos: must be record starts
-    // Walks the records in [from, end); `top`: the file's own records (else a chunk's).
-    auto walk = [&](std::uint64_t from, std::uint64_t end, bool top, auto& self) -> void {
-        for (std::uint64_t at = from; at < end;) {
-            if (end - at < 4) bad(at, "length", end - at, "cut off: 4 bytes of header length are needed");
-            const std::uint64_t header_len = le(bytes(at, 4), 0, 4);
-            if (header_len > end - at - 4) bad(at, "header length", header_len, "runs past the end (" + std::to_string(end) + ")");
-            const std::string h = bytes(at + 4, static_cast<std::size_t>(header_len));
-            char op = 0;
-            std::uint64_t chunk_size = 0;
-            bool uncompressed = false;
-            for (std::size_t pos = 0; pos < h.size();) {
-                if (h.size() - pos < 4) bad(at, "header field", h.size() - pos, "cut off");
-                const std::uint64_t n = le(h, pos, 4);
-                if (n > h.size() - pos - 4) bad(at, "header field length", n, "runs past the header");
-                const std::string_view field(h.data() + pos + 4, static_cast<std::size_t>(n));
-                pos += 4 + static_cast<std::size_t>(n);
-                const std::size_t eq = field.find('=');
-                if (eq == std::string_view::npos) continue;
-                const std::string_view key = field.substr(0, eq), value = field.substr(eq + 1);
-                const std::string v(value);
-                if (key == "op" && v.size() == 1) op = v[0];
-                if ((key == "index_pos" || key == "chunk_pos") && v.size() == 8) refs.push_back(le(v, 0, 8));
-                if (key == "size" && v.size() == 4) chunk_size = le(v, 0, 4);
-                if (key == "compression") uncompressed = value == "none";
-            }
-            const std::uint64_t data_at = at + 4 + header_len;
-            if (end - data_at < 4) bad(at, "data length", end - data_at, "cut off: 4 bytes of data length are needed");
-            const std::uint64_t data_len = le(bytes(data_at, 4), 0, 4);
-            if (data_len > end - data_at - 4) bad(at, "data length", data_len, "runs past the end (" + std::to_string(end) + ")");
-            if (top) starts.insert(at);
-            if (top && op == 0x05) {
-                if (chunk_size > kMaxChunkBytes) bad(at, "chunk size", chunk_size, "must be at most 1 GiB");
-                if (uncompressed) self(data_at + 4, data_at + 4 + data_len, false, self);
-            }
-            at = data_at + 4 + data_len;
-        }
-    };
-    if (size < 13) return;  // librosbag tells what is wrong with the version line
-    walk(13, size, true, walk);
-    for (const std::uint64_t r : refs)
-        if (r != 0 && !starts.count(r))
-            throwDataError(name, 0, "an index position", std::to_string(r), "is not the start of a record",
-                           "is the bag complete (`rosbag reindex` repairs an unclosed one)?");
 }
 
-class RosbagReader final : public ReaderBase {
-public:
-    static constexpr const char* kName = "rosbag";
-    RosbagReader(InputFile& in, const ReaderOptions& o)
-        : ReaderBase(kName),
-          file_(in.name()),
-          copy_(in),
-          tf_(o, info_, "m; time = header.stamp [ns] of the frame's first joint (else the bag's "
-                        "receipt time)") {
-        warnUnusedOptions(o, info_, false, true, false, false);
-        const std::string topic = o.topic;
-        checkBagRecords(copy_.path(), file_);
-        guard("the bag's header and index", [&] {
-            bag_.open(copy_.path(), rosbag::bagmode::Read);
-            view_ = std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(topic));
-        });
-        if (view_->getConnections().empty()) {
-            std::set<std::string> topics;
-            guard("the bag's index", [&] {
-                rosbag::View all(bag_);
-                for (const auto* c : all.getConnections()) topics.insert(c->topic);
-            });
-            throwDataError(file_, 0, "topic " + quoteForMessage(topic), "not in the bag",
-                           topics.empty() ? std::string("the bag has no messages")
-                                          : "its topics are " +
-                                                joinList({topics.begin(), topics.end()}),
-                           "give the tf topic with --topic");
-        }
-        for (const auto* c : view_->getConnections()) {
-            if (c->datatype != kTfTypes[0] && c->datatype != kTfTypes[1])
-                throwDataError(file_, 0, "type of topic " + quoteForMessage(topic),
-                               quoteForMessage(c->datatype),
-                               "must be tf2_msgs/TFMessage (or tf/tfMessage)",
-                               "is --topic the tf topic?");
-        }
-        if (copy_.copied())
-            info_.warnings.push_back(in.name() + " was copied to a temporary file (librosbag "
-                                                 "reads a bag by path)");
-        guard("the first chunk", [&] { it_ = view_->begin(); });
-    }
+/// dlerror()'s text, which names `path` first (else it is put first).
+std::string dlErrorAt(const std::string& path) {
+    const char* e = ::dlerror();
+    const std::string why = e ? e : "unknown error";
+    return why.rfind(path + ":", 0) == 0 ? why : path + ": " + why;
+}
 
-    bool next(Frame& out) override {
-        for (;;) {
-            if (tf_.next(out)) return true;
-            if (ended_) return false;
-            if (it_ == view_->end()) {
-                ended_ = true;
-                tf_.finish();
-                continue;
-            }
-            ++message_;
-            boost::shared_ptr<tf2_msgs::TFMessage> m;
-            long long receipt = 0;
-            guard("message " + std::to_string(message_), [&] {
-                const rosbag::MessageInstance& mi = *it_;
-                receipt = static_cast<long long>(mi.getTime().toNSec());
-                if (mi.getMD5Sum() != ros::message_traits::MD5Sum<tf2_msgs::TFMessage>::value()) return;
-                // ROS deserialization makes room for a list before it reads it: the count of
-                // transforms is checked against what the message's bytes can hold first.
-                const std::uint32_t n = mi.size();
-                bytes_.resize(n);
-                ros::serialization::OStream os(bytes_.data(), n);
-                mi.write(os);
-                std::uint32_t count = 0;
-                for (std::size_t k = 4; n >= 4 && k-- > 0;) count = count << 8 | bytes_[k];
-                if (n < 4 || count > n / kMinTransformBytes)
-                    throwDataError(file_, 0, "message " + std::to_string(message_) + ": transforms",
-                                   n < 4 ? std::string("none") : std::to_string(count),
-                                   "more than its " + std::to_string(n) + " bytes can hold");
-                m = boost::make_shared<tf2_msgs::TFMessage>();
-                ros::serialization::IStream is(bytes_.data(), n);
-                ros::serialization::deserialize(is, *m);
-            });
-            if (!m)
-                throwDataError(file_, 0, "message " + std::to_string(message_),
-                               quoteForMessage(it_->getDataType()), "is not a tf2_msgs/TFMessage");
-            for (const auto& t : m->transforms) {
-                const auto joint = tf_.joint(t.child_frame_id, file_, message_);
-                if (!joint) continue;
-                const auto& v = t.transform.translation;
-                long long stamp = static_cast<long long>(t.header.stamp.toNSec());
-                if (stamp == 0) stamp = receipt;
-                tf_.add(*joint, Vec3(v.x, v.y, v.z), ticksToSeconds(stamp, 1000000000LL),
-                        message_);
-            }
-            guard("the chunk after message " + std::to_string(message_), [&] { ++it_; });
+/// Loads the module: beside the executable, else in ../lib/obc/ beside an installed bin/obc.
+/// A module that exists but does not load, or belongs to another build, is an error at once.
+const BagReaderEntry* loadBagReader() {
+    const std::string dir = executableFolder();
+    const std::size_t up = dir.rfind('/');
+    const std::string prefix = up == std::string::npos || up == 0 ? std::string() : dir.substr(0, up);
+    const std::string candidates[] = {dir + "/" + kBagReaderFile,
+                                      prefix + "/lib/obc/" + kBagReaderFile};
+    auto fail = [](const std::string& why) {
+        return Error(ExitCode::unavailable,
+                     "cannot load the ROS bag reader: " + why + " (the reader of bags is the module " +
+                         kBagReaderFile + ", built and installed with obc)");
+    };
+    std::string missing;
+    for (const std::string& path : candidates) {
+        void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+            const std::string why = dlErrorAt(path);
+            if (::access(path.c_str(), F_OK) == 0) throw fail(why);
+            missing += (missing.empty() ? "" : "; ") + why;
+            continue;
         }
+        using EntryFn = const BagReaderEntry* (*)();
+        auto entry_fn = reinterpret_cast<EntryFn>(::dlsym(handle, kBagReaderEntryName));
+        if (!entry_fn) throw fail(dlErrorAt(path));
+        const BagReaderEntry* entry = entry_fn();
+        if (!entry || !entry->build || !entry->open || std::strcmp(entry->build, kBagReaderBuild) != 0)
+            throw fail(path + ": it was built for " +
+                       (entry && entry->build ? quoteForMessage(entry->build) : std::string("another obc")) +
+                       ", this obc is " + quoteForMessage(kBagReaderBuild));
+        return entry;  // the module stays loaded until the process ends
     }
+    throw fail(missing);
+}
 
-private:
-    /// Runs a librosbag call; what it throws (a truncated or corrupt bag) becomes a DataError.
-    template <class F>
-    void guard(const std::string& what, F&& f) {
-        try {
-            f();
-        } catch (const Error&) {
-            throw;
-        } catch (const std::exception& e) {
-            throwDataError(file_, 0, what, "unreadable",
-                           "librosbag: " + quoteForMessage(e.what(), 120),
-                           "is the bag complete (`rosbag reindex` repairs an unclosed one)?");
-        }
-    }
-
-    std::string file_;
-    BagPath copy_;
-    TfFrames tf_;
-    rosbag::Bag bag_;
-    std::unique_ptr<rosbag::View> view_;
-    rosbag::View::iterator it_;
-    long long message_ = 0;
-    std::vector<std::uint8_t> bytes_;  ///< the message being read, serialized
-    bool ended_ = false;
-};
+/// The reader's entry: linked in, or loaded once (a failed load is tried again at the next bag).
+const BagReaderEntry& bagReader() {
+    if (obc_rosbag_reader) return *obc_rosbag_reader();
+    static const BagReaderEntry* const loaded = loadBagReader();
+    return *loaded;
+}
 
 bool sniff(std::string_view head) { return head.substr(0, 13) == "#ROSBAG V2.0\n"; }
 
 }  // namespace
 
 FormatSpec rosbagFormat() {
-    return formatOf<RosbagReader>(
-        "ROS 1 bag of openni_tracker's tf2_msgs/TFMessage (--topic, default /tf)", {"bag"},
-        sniff);
+    return FormatSpec{"rosbag", "ROS 1 bag of openni_tracker's tf2_msgs/TFMessage (--topic, default /tf)",
+                      {"bag"}, sniff,
+                      [](InputFile& in, const ReaderOptions& o) { return bagReader().open(in, o); }};
 }
 
 }  // namespace obc::dataset

@@ -12,7 +12,7 @@ done
 for f in $("$OBC" formats | tail -n +2 | awk '{print $1}'); do
   grep -qE "^\.SS \"?$f" man.txt && pass || fail "man page lacks format $f"
 done
-for s in 0 1 2 65 66 70 73 74 130; do
+for s in 0 1 2 65 66 69 70 73 74 130; do
   grep -q "^\.B $s\$" man.txt && pass || fail "man page lacks exit status $s"
 done
 if command -v groff > /dev/null; then

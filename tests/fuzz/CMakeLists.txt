@@ -5,6 +5,6 @@ file(GLOB OBC_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.
 foreach(src ${OBC_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE obc_core obc_cli)
+  target_link_libraries(${name} PRIVATE obc_core obc_cli obc_rosbag_reader)  # the bag reader linked in
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -435,7 +435,8 @@ int runCliOnce(int argc, char** argv) {
     app.set_version_flag("--version", "obc " OBC_VERSION);
     app.require_subcommand(1);
     app.footer("Exit status: 0 success, 1 compare found differences, 2 usage error, 65 bad input "
-               "data, 66 input cannot be opened, 70 internal error, 73 output cannot be created, "
+               "data, 66 input cannot be opened, 69 ROS bag reader cannot be loaded, 70 internal "
+               "error, 73 output cannot be created, "
                "74 I/O error, 130 interrupted. See man obc.");
 
     PipelineOptions opt;

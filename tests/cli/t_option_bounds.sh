@@ -171,13 +171,14 @@ run bash -c "'$OBC' fit huge2.csv --stdout report > rep.json"
 expect_status 70
 grep -qi 'inf\|nan' rep.json && fail "a non-finite number reached standard output" || pass
 
-# every --help footer lists exit status 70
+# every --help footer lists exit statuses 69 and 70
 for cmd in "" fit angles compare limits formats plot synth; do
   run "$OBC" $cmd --help
   expect_status 0
-  expect_stdout "65 bad input data, 66 input cannot be opened, 70 internal error, 73 output cannot be created"
+  expect_stdout "65 bad input data, 66 input cannot be opened, 69 ROS bag reader cannot be loaded, 70 internal error, 73 output cannot be created"
 done
-grep -q "be opened, 70 internal error" "$OBC_SOURCE_DIR/README.md" && pass || fail "README lacks exit status 70"
+grep -q "be opened, 69 the ROS bag reader's module .obc-rosbag.so. cannot be loaded, 70 internal error" \
+  "$OBC_SOURCE_DIR/README.md" && pass || fail "README lacks exit status 69 or 70"
 
 # an unknown command is named, with the closest one
 run "$OBC" fitt wave.csv

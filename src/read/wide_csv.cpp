@@ -39,16 +39,11 @@ const char* skipDigits(const char* p, const char* end) {
     return std::find_if(p, end, [](char c) { return c < '0' || c > '9'; });
 }
 
-/// A field that parseDouble would accept as a finite number or NaN, or an empty one; checked
-/// without converting it (the magnitude is not checked).
-bool looksLikeNumber(std::string_view t) {
-    if (!t.empty() && (isBlankChar(t.front()) || isBlankChar(t.back()))) t = trim(t);
-    if (t.empty()) return true;
-    const char* p = t.data();
-    const char* const end = p + t.size();
-    if (*p == '+' || *p == '-') ++p;
-    if (end - p == 3 && (p[0] | 0x20) == 'n' && (p[1] | 0x20) == 'a' && (p[2] | 0x20) == 'n')
-        return true;
+/// The end of the plain number (sign, digits, point, exponent; or NaN) that starts at `p`, or
+/// nullptr when the text there is something else (blanks, an empty field, garbage).
+const char* plainNumberEnd(const char* p, const char* end) {
+    if (p != end && (*p == '+' || *p == '-')) ++p;
+    if (end - p >= 3 && (p[0] | 0x20) == 'n' && (p[1] | 0x20) == 'a' && (p[2] | 0x20) == 'n') return p + 3;
     const char* q = skipDigits(p, end);
     bool digits = q != p;
     if (q != end && *q == '.') {
@@ -56,15 +51,23 @@ bool looksLikeNumber(std::string_view t) {
         digits = digits || r != q + 1;
         q = r;
     }
-    if (!digits) return false;
+    if (!digits) return nullptr;
     if (q != end && (*q == 'e' || *q == 'E')) {
         ++q;
         if (q != end && (*q == '+' || *q == '-')) ++q;
         const char* r = skipDigits(q, end);
-        if (r == q) return false;
+        if (r == q) return nullptr;
         q = r;
     }
-    return q == end;
+    return q;
+}
+
+/// A field that parseDouble would accept as a finite number or NaN, or an empty one; checked
+/// without converting it (the magnitude is not checked).
+bool looksLikeNumber(std::string_view t) {
+    if (!t.empty() && (isBlankChar(t.front()) || isBlankChar(t.back()))) t = trim(t);
+    if (t.empty()) return true;
+    return plainNumberEnd(t.data(), t.data() + t.size()) == t.data() + t.size();
 }
 }  // namespace
 
@@ -142,34 +145,6 @@ void WideCsv::badField(std::size_t column, std::string_view text, const char* bo
     throwDataError(lines_.input().name(), lines_.lineNumber(), "field " + quoteForMessage(col),
                    text.empty() ? "empty" : quoteForMessage(text), bound, hint);
 }
-
-namespace {
-
-/// The end of the plain number (sign, digits, point, exponent; or NaN) that starts at `p`, or
-/// nullptr when the text there is something else (blanks, an empty field, garbage): the quick
-/// path of a checked field, whose end is then its comma.
-const char* plainNumberEnd(const char* p, const char* end) {
-    if (p != end && (*p == '+' || *p == '-')) ++p;
-    if (end - p >= 3 && (p[0] | 0x20) == 'n' && (p[1] | 0x20) == 'a' && (p[2] | 0x20) == 'n') return p + 3;
-    const char* q = skipDigits(p, end);
-    bool digits = q != p;
-    if (q != end && *q == '.') {
-        const char* r = skipDigits(q + 1, end);
-        digits = digits || r != q + 1;
-        q = r;
-    }
-    if (!digits) return nullptr;
-    if (q != end && (*q == 'e' || *q == 'E')) {
-        ++q;
-        if (q != end && (*q == '+' || *q == '-')) ++q;
-        const char* r = skipDigits(q, end);
-        if (r == q) return nullptr;
-        q = r;
-    }
-    return q;
-}
-
-}  // namespace
 
 bool WideCsv::next(double& time_s, double* slots, std::int64_t& line) {
     std::string_view row;

@@ -309,10 +309,11 @@ private:
                  "must be >= the first frame (" + std::to_string(first_frame_) + ")");
         frame_count_ = last_frame - first_frame_ + 1;
         if (const Param* p = find("POINT:FRAMES", 0)) {
-            const long long n = p->type == 4 ? static_cast<long long>(floatAt(*p, 0))
-                                             : static_cast<std::uint16_t>(intAt(*p, 0));
-            if (n != frame_count_ && n != frame_count_ % 65536)
-                info_.warnings.push_back(in_.name() + ": POINT:FRAMES is " + std::to_string(n) +
+            // compared as a double: a float count may be anything, even beyond an integer's range
+            const double n = p->type == 4 ? static_cast<double>(floatAt(*p, 0))
+                                          : static_cast<double>(static_cast<std::uint16_t>(intAt(*p, 0)));
+            if (n != static_cast<double>(frame_count_) && n != static_cast<double>(frame_count_ % 65536))
+                info_.warnings.push_back(in_.name() + ": POINT:FRAMES is " + formatNumber(n) +
                                          " but the frame numbers give " +
                                          std::to_string(frame_count_) +
                                          " frames: the frame numbers are used");

@@ -88,8 +88,10 @@ constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 30;  // rosbag's de
 
 /// librosbag trusts the lengths a bag gives: a record whose header or data runs past the end of
 /// the file (or of its chunk), a chunk that claims more than kMaxChunkBytes, or an index that
-/// points into the middle of a record would make it allocate or read that much. So the records
-/// (top level, and inside uncompressed chunks) are walked first and their lengths checked.
+/// points into the middle of a record would make it allocate or read that much, and a header
+/// field longer than its header makes it read past its buffer. So the records (top level, and
+/// inside uncompressed chunks) are walked first and their lengths checked, with the fields of
+/// their headers and of connection records' data.
 void checkBagRecords(const std::string& path, const std::string& name) {
     std::ifstream f(path, std::ios::binary);
     f.seekg(0, std::ios::end);
@@ -110,6 +112,18 @@ void checkBagRecords(const std::string& path, const std::string& name) {
         for (std::size_t k = n; k-- > 0;) v = v << 8 | static_cast<unsigned char>(b[at + k]);
         return v;
     };
+    // The fields of a header (4-byte length, then "key=value"): none may run past its end.
+    auto forEachField = [&](std::uint64_t at, const std::string& h, const std::string& what, auto&& use) {
+        for (std::size_t pos = 0; pos < h.size();) {
+            if (h.size() - pos < 4) bad(at, what + " field", h.size() - pos, "cut off");
+            const std::uint64_t n = le(h, pos, 4);
+            if (n > h.size() - pos - 4) bad(at, what + " field length", n, "runs past the " + what);
+            const std::string_view field(h.data() + pos + 4, static_cast<std::size_t>(n));
+            pos += 4 + static_cast<std::size_t>(n);
+            const std::size_t eq = field.find('=');
+            if (eq != std::string_view::npos) use(field.substr(0, eq), field.substr(eq + 1));
+        }
+    };
     std::set<std::uint64_t> starts;
     std::vector<std::uint64_t> refs;  // index_pos and chunk_pos: must be record starts
     // Walks the records in [from, end); `top`: the file's own records (else a chunk's).
@@ -122,25 +136,21 @@ void checkBagRecords(const std::string& path, const std::string& name) {
             char op = 0;
             std::uint64_t chunk_size = 0;
             bool uncompressed = false;
-            for (std::size_t pos = 0; pos < h.size();) {
-                if (h.size() - pos < 4) bad(at, "header field", h.size() - pos, "cut off");
-                const std::uint64_t n = le(h, pos, 4);
-                if (n > h.size() - pos - 4) bad(at, "header field length", n, "runs past the header");
-                const std::string_view field(h.data() + pos + 4, static_cast<std::size_t>(n));
-                pos += 4 + static_cast<std::size_t>(n);
-                const std::size_t eq = field.find('=');
-                if (eq == std::string_view::npos) continue;
-                const std::string_view key = field.substr(0, eq), value = field.substr(eq + 1);
+            forEachField(at, h, "header", [&](std::string_view key, std::string_view value) {
                 const std::string v(value);
                 if (key == "op" && v.size() == 1) op = v[0];
                 if ((key == "index_pos" || key == "chunk_pos") && v.size() == 8) refs.push_back(le(v, 0, 8));
                 if (key == "size" && v.size() == 4) chunk_size = le(v, 0, 4);
                 if (key == "compression") uncompressed = value == "none";
-            }
+            });
             const std::uint64_t data_at = at + 4 + header_len;
             if (end - data_at < 4) bad(at, "data length", end - data_at, "cut off: 4 bytes of data length are needed");
             const std::uint64_t data_len = le(bytes(data_at, 4), 0, 4);
             if (data_len > end - data_at - 4) bad(at, "data length", data_len, "runs past the end (" + std::to_string(end) + ")");
+            // A connection record's data is a header too (topic, type, md5sum, definition).
+            if (op == 0x07)
+                forEachField(at, bytes(data_at + 4, static_cast<std::size_t>(data_len)), "connection header",
+                             [](std::string_view, std::string_view) {});
             if (top) starts.insert(at);
             if (top && op == 0x05) {
                 if (chunk_size > kMaxChunkBytes) bad(at, "chunk size", chunk_size, "must be at most 1 GiB");

@@ -239,16 +239,18 @@ void Composer::solve(Pending& w) {
 
 void Composer::targetSteps(double horizon_s) {
     steps_.clear();
-    JointVector last = last_target_;
+    JointVector last = last_target_, last_clipped = clipToLimits(last_target_);
     for (std::size_t k = 0; k < held_.size() && held_[k].s.t_s <= horizon_s; ++k) {
         const JointVector& y = held_[k].s.human;
+        const JointVector y_clipped = clipToLimits(y);
         TargetStep st{held_[k].s.t_s, JointVector::Zero(), JointVector::Zero()};
         if (k > 0 || have_target_) {  // the very first sample has no step
             st.raw = (y - last).cwiseAbs();
-            st.clipped = (clipToLimits(y) - clipToLimits(last)).cwiseAbs();
+            st.clipped = (y_clipped - last_clipped).cwiseAbs();
         }
         steps_.push_back(st);
         last = y;
+        last_clipped = y_clipped;
     }
 }
 

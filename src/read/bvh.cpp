@@ -183,7 +183,7 @@ public:
 private:
     [[noreturn]] void fail(const std::string& quantity, const std::string& value,
                            const std::string& bound, const std::string& hint = "") {
-        throwDataError(lines_.input().name(), words_->line(), quantity, value, bound, hint);
+        throwDataError(lines_.input().name(), lines_.lineNumber(), quantity, value, bound, hint);
     }
 
     double number(const char* what) {

@@ -406,6 +406,14 @@ TEST_CASE("bvh rejects malformed input with line, quantity and bound", "[bvh]") 
         t.replace(c, 1, "7");
         CHECK(errorOf(t).bound == "0 to 6");
     }
+    SECTION("a hierarchy without channels") {
+        const auto e = errorOf(
+            "HIERARCHY\r\nROOT Hips\r\n{\r\nOFFSET 0 0 0\r\n}\r\nMOTION\r\nFrames: 1\r\n"
+            "Frame Time: 0.1\r\n0\r\n");
+        CHECK(e.quantity == "CHANNELS");
+        CHECK(e.value == "none in the hierarchy");
+        CHECK(e.line == 8);  // the header's last line, Frame Time
+    }
     SECTION("no HIERARCHY") {
         CHECK(errorOf("MOTION\n").bound == "a BVH file starts with HIERARCHY");
     }

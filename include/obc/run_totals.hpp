@@ -22,6 +22,7 @@ struct RunTotals {
     long long windows = 0, windows_truncated = 0, windows_partial = 0;
     long long empty_windows = 0;
     double max_condition = 0.0;
+    long long blend_bounded = 0;  ///< joint-samples that --blend's step bound moved off the fit
     std::array<JointTotals, kNumArmJoints> joints{};
     ContinuityCounts continuity;  ///< with --ik-continuity
 };

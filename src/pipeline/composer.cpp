@@ -351,6 +351,7 @@ void Composer::emit(bool last) {
                         const double moved = fit(j) - prev_fit_(j);
                         o.composed(j) = nearestWithin(fit(j), from(j) + moved, bound.raw(j));
                     }
+                    totals_.blend_bounded += o.composed(j) != fit(j);
                 }
             }
             prev_fit_ = fit;

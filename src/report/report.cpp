@@ -108,7 +108,8 @@ ReportJson summaryJson(const RunTotals& t) {
             {"max_condition", finiteOrNull(t.max_condition)},  // null: a singular window
             {"ik_eased_elbow_yaw", t.continuity.softened_elbow_yaw},
             {"ik_eased_shoulder_pitch", t.continuity.softened_shoulder_pitch},
-            {"ik_unwrapped", t.continuity.unwrapped}};
+            {"ik_unwrapped", t.continuity.unwrapped},
+            {"blend_bounded", t.blend_bounded}};
 }
 
 ReportJson limbJson(const LimbErrorSummary& limb) {
@@ -418,6 +419,9 @@ void writeReportTxt(OutputFile& out, const RunReport& r, ReportWindowsSink& wind
              " times and ShoulderPitch " + std::to_string(r.totals.continuity.softened_shoulder_pitch) +
              " times (arm-frames), and moved " + std::to_string(r.totals.continuity.unwrapped) +
              " angles by 2 pi");
+    if (o.blend_s > 0.0)
+        line("  blend step bound moved " + std::to_string(r.totals.blend_bounded) + " of " +
+             std::to_string(r.totals.samples * kNumArmJoints) + " joint-samples off the fit");
     line("");
     line("Errors against the human angles [deg]; cost C = sum of squared composed errors [rad^2]");
     line(left("  joint", 17) + pad("cost", 12) + pad("comp rms", 10) + pad("comp max", 10) +

@@ -148,6 +148,7 @@ TEST_CASE("blended windows are continuous at the boundaries, bounded by the targ
                 worst_boundary = std::max(worst_boundary, std::abs(w.front().composed(0) - rec.samples[k - 1].back().composed(0)));
         }
         REQUIRE(rec.windows.size() == 10);
+        if (blend == 0.0) CHECK(c.totals().blend_bounded == 0);  // no blend, no bound
         return std::make_pair(worst_boundary, largest_target_step);
     };
     const auto [blended, step] = run(0.5);
@@ -205,6 +206,9 @@ TEST_CASE("blended fits of sparse, irregular samples step no further than the ta
         INFO("seed " << seed);
         CHECK(zone_steps > 40);
         CHECK(excess <= 0.0);
+        // the bound acted (these fits overshoot), and the report counts where
+        CHECK(c.totals().blend_bounded > 0);
+        CHECK(c.totals().blend_bounded < static_cast<long long>(out.size()) * kNumArmJoints);
         // ... and still follows the target (not a curve that stands still).
         CHECK(std::sqrt(sq / static_cast<double>(out.size())) < 0.01);
     }

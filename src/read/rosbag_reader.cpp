@@ -12,12 +12,15 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <bzlib.h>
+#include <roslz4/lz4s.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <tf2_msgs/TFMessage.h>
@@ -86,21 +89,53 @@ constexpr std::uint32_t kMinTransformBytes = 4 + 8 + 4 + 4 + 7 * 8;
 
 constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 30;  // rosbag's default is 768 KiB
 
+/// A compressed chunk's records, decompressed as librosbag will: exactly `size` bytes.
+std::string decompressChunk(const std::string& name, const std::string& where, const std::string& compression,
+                            std::string packed, std::uint64_t size) {
+    auto corrupt = [&](const std::string& value, const std::string& bound) {
+        throwDataError(name, 0, where + ": " + compression + " data", value, bound,
+                       "is the bag complete and uncorrupted?");
+    };
+    // one byte more than the header's size, to tell a chunk that decompresses to more
+    std::unique_ptr<char[]> out(new char[static_cast<std::size_t>(size) + 1]);
+    unsigned int len = static_cast<unsigned int>(size) + 1;
+    if (packed.size() > std::numeric_limits<unsigned int>::max())
+        corrupt(std::to_string(packed.size()) + " bytes", "at most 4 GiB");
+    const auto packed_len = static_cast<unsigned int>(packed.size());
+    if (compression == "bz2") {
+        const int rc = BZ2_bzBuffToBuffDecompress(out.get(), &len, packed.data(), packed_len, 0, 0);
+        if (rc == BZ_OUTBUFF_FULL) corrupt("more than its size " + std::to_string(size), "decompresses to its size");
+        if (rc != BZ_OK) corrupt("corrupt (bzip2 error " + std::to_string(rc) + ")", "a bzip2 stream");
+    } else {
+        const int rc = roslz4_buffToBuffDecompress(packed.data(), packed_len, out.get(), &len);
+        if (rc == ROSLZ4_OUTPUT_SMALL) corrupt("more than its size " + std::to_string(size), "decompresses to its size");
+        if (rc != ROSLZ4_OK) corrupt("corrupt (lz4 error " + std::to_string(rc) + ")", "an lz4 stream");
+    }
+    if (len != size) corrupt(std::to_string(len) + " bytes decompressed", "its size, " + std::to_string(size));
+    return std::string(out.get(), len);
+}
+
 /// librosbag trusts the lengths a bag gives: a record whose header or data runs past the end of
 /// the file (or of its chunk), a chunk that claims more than kMaxChunkBytes, or an index that
 /// points into the middle of a record would make it allocate or read that much, and a header
 /// field longer than its header makes it read past its buffer. So the records (top level, and
-/// inside uncompressed chunks) are walked first and their lengths checked, with the fields of
-/// their headers and of connection records' data.
+/// inside chunks, compressed ones decompressed once here) are walked first and their lengths
+/// checked, with the fields of their headers and of connection records' data.
 void checkBagRecords(const std::string& path, const std::string& name) {
     std::ifstream f(path, std::ios::binary);
     f.seekg(0, std::ios::end);
     const auto size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, f.tellg()));
+    // Where the walk is: a record at `at` of the bytes walked is at byte base + at of the file,
+    // or of what `in` names ("" for the file itself).
+    std::uint64_t base = 0;
+    std::string in;
     auto bad = [&](std::uint64_t at, const std::string& quantity, std::uint64_t value, const std::string& bound) {
-        throwDataError(name, 0, "the record at byte " + std::to_string(at) + ": " + quantity,
+        throwDataError(name, 0, "the record at byte " + std::to_string(base + at) + in + ": " + quantity,
                        std::to_string(value), bound, "is the bag complete and uncorrupted?");
     };
-    auto bytes = [&](std::uint64_t at, std::size_t n) {
+    // the bytes [at, at + n) of a chunk read into memory, or of the file when `chunk` is null
+    auto bytesOf = [&](const std::string* chunk, std::uint64_t at, std::size_t n) {
+        if (chunk != nullptr) return chunk->substr(static_cast<std::size_t>(at), n);
         std::string b(n, '\0');
         f.clear();
         f.seekg(static_cast<std::streamoff>(at));
@@ -126,8 +161,9 @@ void checkBagRecords(const std::string& path, const std::string& name) {
     };
     std::set<std::uint64_t> starts;
     std::vector<std::uint64_t> refs;  // index_pos and chunk_pos: must be record starts
-    // Walks the records in [from, end); `top`: the file's own records (else a chunk's).
-    auto walk = [&](std::uint64_t from, std::uint64_t end, bool top, auto& self) -> void {
+    // Walks the records in [from, end) of `chunk` (null: the file); `top`: the file's own records.
+    auto walk = [&](const std::string* chunk, std::uint64_t from, std::uint64_t end, bool top, auto& self) -> void {
+        auto bytes = [&](std::uint64_t at, std::size_t n) { return bytesOf(chunk, at, n); };
         for (std::uint64_t at = from; at < end;) {
             if (end - at < 4) bad(at, "length", end - at, "cut off: 4 bytes of header length are needed");
             const std::uint64_t header_len = le(bytes(at, 4), 0, 4);
@@ -135,13 +171,13 @@ void checkBagRecords(const std::string& path, const std::string& name) {
             const std::string h = bytes(at + 4, static_cast<std::size_t>(header_len));
             char op = 0;
             std::uint64_t chunk_size = 0;
-            bool uncompressed = false;
+            std::string compression;
             forEachField(at, h, "header", [&](std::string_view key, std::string_view value) {
                 const std::string v(value);
                 if (key == "op" && v.size() == 1) op = v[0];
                 if ((key == "index_pos" || key == "chunk_pos") && v.size() == 8) refs.push_back(le(v, 0, 8));
                 if (key == "size" && v.size() == 4) chunk_size = le(v, 0, 4);
-                if (key == "compression") uncompressed = value == "none";
+                if (key == "compression") compression = v;
             });
             const std::uint64_t data_at = at + 4 + header_len;
             if (end - data_at < 4) bad(at, "data length", end - data_at, "cut off: 4 bytes of data length are needed");
@@ -154,13 +190,26 @@ void checkBagRecords(const std::string& path, const std::string& name) {
             if (top) starts.insert(at);
             if (top && op == 0x05) {
                 if (chunk_size > kMaxChunkBytes) bad(at, "chunk size", chunk_size, "must be at most 1 GiB");
-                if (uncompressed) self(data_at + 4, data_at + 4 + data_len, false, self);
+                // the chunk's records, read in one piece (and decompressed) before they are walked
+                std::string records = bytes(data_at + 4, static_cast<std::size_t>(data_len));
+                if (compression == "none") {
+                    base = data_at + 4;  // the file's own offsets in the messages
+                } else if (compression == "bz2" || compression == "lz4") {
+                    records = decompressChunk(name, "the chunk at byte " + std::to_string(at), compression,
+                                              std::move(records), chunk_size);
+                    in = " of the " + compression + " chunk at byte " + std::to_string(at) + " (decompressed)";
+                } else {
+                    records.clear();  // another compression: librosbag refuses it
+                }
+                self(&records, 0, records.size(), false, self);
+                base = 0;
+                in.clear();
             }
             at = data_at + 4 + data_len;
         }
     };
     if (size < 13) return;  // librosbag tells what is wrong with the version line
-    walk(13, size, true, walk);
+    walk(nullptr, 13, size, true, walk);
     for (const std::uint64_t r : refs)
         if (r != 0 && !starts.count(r))
             throwDataError(name, 0, "an index position", std::to_string(r), "is not the start of a record",

@@ -102,3 +102,51 @@ expect_status 65
 expect_stderr "std_msgs/String"
 expect_stderr "must be tf2_msgs/TFMessage"
 expect_no_path wrong
+
+# a compressed chunk is decompressed and walked before librosbag reads it: a record inside it
+# whose data runs past the chunk, and a chunk whose stream is corrupt, exit 65 naming the chunk
+/usr/bin/python3 - <<'PY'
+import bz2, struct, roslz4
+
+def records(b, at, end):
+    while at < end:
+        hl = struct.unpack_from('<I', b, at)[0]
+        h = bytes(b[at + 4:at + 4 + hl])
+        dl = struct.unpack_from('<I', b, at + 4 + hl)[0]
+        fields, p = {}, 0
+        while p < len(h):
+            n = struct.unpack_from('<I', h, p)[0]
+            k, v = h[p + 4:p + 4 + n].split(b'=', 1)
+            fields[k] = v
+            p += 4 + n
+        yield at, hl, fields, at + 8 + hl, dl
+        at += 8 + hl + dl
+
+for name, unpack, pack in (('bz2', bz2.decompress, bz2.compress),
+                           ('lz4', roslz4.decompress, roslz4.compress)):
+    b = open(name + '.bag', 'rb').read()
+    for at, hl, fields, data_at, dl in records(b, 13, len(b)):
+        if fields[b'op'] == b'\x05':
+            break
+    plain = bytearray(unpack(b[data_at:data_at + dl]))
+    *_, (last, lhl, _, _, _) = records(plain, 0, len(plain))
+    struct.pack_into('<I', plain, last + 4 + lhl, 1 << 30)  # the last record's data length
+    for out, chunk in (('%s-inner.bag' % name, pack(bytes(plain))),
+                       ('%s-corrupt.bag' % name, b[data_at:data_at + 24] + b'\x55' * (dl - 24))):
+        open(out, 'wb').write(b[:data_at - 4] + struct.pack('<I', len(chunk)) + chunk + b[data_at + dl:])
+    print(name, at, last, sep=' ', file=open(name + '-where.txt', 'w'))
+PY
+status=$?
+expect_eq "$status" 0 "the hostile compressed bags were written"
+for c in bz2 lz4; do
+  read -r _ chunk last < $c-where.txt
+  run "$OBC" fit $c-inner.bag -o inner
+  expect_status 65
+  expect_stderr "the record at byte $last of the $c chunk at byte $chunk (decompressed): data length"
+  expect_stderr "runs past the end"
+  expect_no_path inner
+  run "$OBC" fit $c-corrupt.bag -o corrupt
+  expect_status 65
+  expect_stderr "the chunk at byte $chunk: $c data"
+  expect_no_path corrupt
+done

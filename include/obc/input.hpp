@@ -106,6 +106,9 @@ private:
 /// The largest copy of an input that InputSpool keeps by default [bytes]: 2 GiB.
 inline constexpr std::uint64_t kDefaultSpoolLimitBytes = std::uint64_t{2} << 30;
 
+/// "N bytes", with "(K GiB)" or "(K MiB)" after it when N is a whole number of them.
+std::string bytesForMessage(std::uint64_t n);
+
 /// A copy of an input that can be read only once (standard input, a pipe, a device), for the
 /// formats that read their input twice. It is an unlinked temporary file in $TMPDIR (or /tmp),
 /// gone when obc ends however it ends, and at most `limit` bytes long: a longer input is an I/O

@@ -228,8 +228,6 @@ void InputFile::finishTee() {
     spool_ = nullptr;
 }
 
-namespace {
-
 std::string bytesForMessage(std::uint64_t n) {
     std::string s = std::to_string(n) + " bytes";
     if (n >= (std::uint64_t{1} << 30) && n % (std::uint64_t{1} << 30) == 0)
@@ -238,6 +236,8 @@ std::string bytesForMessage(std::uint64_t n) {
         s += " (" + std::to_string(n >> 20) + " MiB)";
     return s;
 }
+
+namespace {
 
 constexpr const char* kSpoolHint =
     "give the input as a regular file, which is read in place and not copied";

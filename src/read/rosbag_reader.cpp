@@ -33,7 +33,8 @@ namespace obc::dataset {
 
 namespace {
 
-/// The file librosbag opens: the input's own path, or a temporary copy deleted afterwards.
+/// The file librosbag opens: the input's own path, or a temporary copy deleted afterwards, at
+/// most OBC_SPOOL_LIMIT bytes long, as the copies of the formats that read their input twice.
 class BagPath {
 public:
     explicit BagPath(InputFile& in) {
@@ -41,33 +42,45 @@ public:
             path_ = in.path();
             return;
         }
+        const std::uint64_t limit = InputSpool::limitFromEnvironment();
         const char* dir = std::getenv("TMPDIR");
         std::string name = std::string(dir && *dir ? dir : "/tmp") + "/obc-bag-XXXXXX";
-        const int fd = ::mkstemp(name.data());
+        int fd = ::mkostemp(name.data(), O_CLOEXEC);
         if (fd < 0)
             throw Error(ExitCode::io, "cannot create a temporary copy of " + in.name() + ": " +
                                           std::strerror(errno));
         path_ = name;
-        for (;;) {
-            std::string_view b = in.buffered();
-            if (b.empty()) {
-                if (!in.fill()) break;
-                continue;
-            }
-            while (!b.empty()) {
-                const ssize_t n = ::write(fd, b.data(), b.size());
-                if (n < 0 && errno == EINTR) continue;
-                if (n <= 0) {
-                    const int e = errno;
-                    ::close(fd);
-                    throw Error(ExitCode::io, "cannot copy " + in.name() + " to " + path_ + ": " +
-                                                  std::strerror(e));
+        auto fail = [&](const std::string& why) {
+            throw Error(ExitCode::io, "cannot copy " + in.name() + " to " + path_ + ": " + why +
+                                          "; give the bag as a regular file, which is read in place");
+        };
+        try {
+            std::uint64_t copied = 0;
+            for (;;) {
+                std::string_view b = in.buffered();
+                if (b.empty()) {
+                    if (!in.fill()) break;
+                    continue;
                 }
-                in.consume(static_cast<std::size_t>(n));
-                b.remove_prefix(static_cast<std::size_t>(n));
+                if (b.size() > limit - copied)
+                    fail("the copy would pass the limit of " + bytesForMessage(limit) + " (OBC_SPOOL_LIMIT)");
+                copied += b.size();
+                while (!b.empty()) {
+                    const ssize_t n = ::write(fd, b.data(), b.size());
+                    if (n < 0 && errno == EINTR) continue;
+                    if (n <= 0) fail(std::strerror(errno));
+                    in.consume(static_cast<std::size_t>(n));
+                    b.remove_prefix(static_cast<std::size_t>(n));
+                }
             }
+            const int closed = ::close(fd);
+            fd = -1;
+            if (closed != 0) fail(std::strerror(errno));
+        } catch (...) {  // the copy is obc's own: removed on every way out
+            if (fd >= 0) ::close(fd);
+            ::unlink(path_.c_str());
+            throw;
         }
-        ::close(fd);
     }
     ~BagPath() {
         if (!path_.empty() && copied()) ::unlink(path_.c_str());
@@ -160,6 +173,10 @@ void checkBagRecords(const std::string& path, const std::string& name) {
         }
     };
     std::set<std::uint64_t> starts;
+    // the message records of the chunk walked last, by their offset in its (decompressed) data:
+    // the index records after a chunk point at them
+    std::vector<std::uint64_t> messages;
+    std::uint64_t last_chunk = 0;
     std::vector<std::uint64_t> refs;  // index_pos and chunk_pos: must be record starts
     // Walks the records in [from, end) of `chunk` (null: the file); `top`: the file's own records.
     auto walk = [&](const std::string* chunk, std::uint64_t from, std::uint64_t end, bool top, auto& self) -> void {
@@ -170,13 +187,18 @@ void checkBagRecords(const std::string& path, const std::string& name) {
             if (header_len > end - at - 4) bad(at, "header length", header_len, "runs past the end (" + std::to_string(end) + ")");
             const std::string h = bytes(at + 4, static_cast<std::size_t>(header_len));
             char op = 0;
-            std::uint64_t chunk_size = 0;
+            std::uint64_t chunk_size = 0, count = 0;
+            bool has_count = false;
             std::string compression;
             forEachField(at, h, "header", [&](std::string_view key, std::string_view value) {
                 const std::string v(value);
                 if (key == "op" && v.size() == 1) op = v[0];
                 if ((key == "index_pos" || key == "chunk_pos") && v.size() == 8) refs.push_back(le(v, 0, 8));
                 if (key == "size" && v.size() == 4) chunk_size = le(v, 0, 4);
+                if (key == "count" && v.size() == 4) {
+                    count = le(v, 0, 4);
+                    has_count = true;
+                }
                 if (key == "compression") compression = v;
             });
             const std::uint64_t data_at = at + 4 + header_len;
@@ -188,8 +210,24 @@ void checkBagRecords(const std::string& path, const std::string& name) {
                 forEachField(at, bytes(data_at + 4, static_cast<std::size_t>(data_len)), "connection header",
                              [](std::string_view, std::string_view) {});
             if (top) starts.insert(at);
+            if (!top && op == 0x02) messages.push_back(at);
+            // An index record (after its chunk): count entries of a time and an offset into the
+            // chunk, each the start of one of its messages.
+            if (top && op == 0x04) {
+                if (!has_count || data_len != 12 * count)
+                    bad(at, "index data length", data_len, "12 bytes for each of its count entries");
+                const std::string entries = bytes(data_at + 4, static_cast<std::size_t>(data_len));
+                for (std::uint64_t e = 0; e < count; ++e) {
+                    const std::uint64_t offset = le(entries, static_cast<std::size_t>(12 * e + 8), 4);
+                    if (!std::binary_search(messages.begin(), messages.end(), offset))
+                        bad(at, "index entry " + std::to_string(e) + "'s offset", offset,
+                            "must be the start of a message in the chunk at byte " + std::to_string(last_chunk));
+                }
+            }
             if (top && op == 0x05) {
                 if (chunk_size > kMaxChunkBytes) bad(at, "chunk size", chunk_size, "must be at most 1 GiB");
+                messages.clear();
+                last_chunk = at;
                 // the chunk's records, read in one piece (and decompressed) before they are walked
                 std::string records = bytes(data_at + 4, static_cast<std::size_t>(data_len));
                 if (compression == "none") {

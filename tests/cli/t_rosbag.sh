@@ -150,3 +150,38 @@ for c in bz2 lz4; do
   expect_stderr "the chunk at byte $chunk: $c data"
   expect_no_path corrupt
 done
+
+# an index entry whose offset is not the start of a message in its chunk (librosbag would
+# read a record header there): exit 65 naming the index record and the entry
+/usr/bin/python3 - <<'PY'
+import struct
+b = bytearray(open('plain.bag', 'rb').read())
+at = 13
+while at < len(b):
+    hl = struct.unpack_from('<I', b, at)[0]
+    h = bytes(b[at + 4:at + 4 + hl])
+    dl = struct.unpack_from('<I', b, at + 4 + hl)[0]
+    if b'op=\x04' in h:
+        entry = at + 8 + hl  # the first entry: time (8 bytes), then the offset
+        struct.pack_into('<I', b, entry + 8, struct.unpack_from('<I', b, entry + 8)[0] + 1)
+        open('index.bag', 'wb').write(b)
+        print(at, file=open('index-where.txt', 'w'))
+        break
+    at += 8 + hl + dl
+PY
+read -r index_at < index-where.txt
+run "$OBC" fit index.bag -o index
+expect_status 65
+expect_stderr "the record at byte $index_at: index entry 0's offset"
+expect_stderr "must be the start of a message in the chunk at byte"
+expect_no_path index
+
+# a bag from a pipe is copied to $TMPDIR at most OBC_SPOOL_LIMIT bytes long: a longer one is
+# exit 74 that says so, and the copy is gone afterwards, as it is after a good read
+mkdir -p tmp
+TMPDIR=$PWD/tmp OBC_SPOOL_LIMIT=50000 run "$OBC" angles --format rosbag - < lz4.bag
+expect_status 74
+expect_stderr "the copy would pass the limit of 50000 bytes (OBC_SPOOL_LIMIT)"
+TMPDIR=$PWD/tmp OBC_SPOOL_LIMIT=200000 run "$OBC" angles --format rosbag - < lz4.bag
+expect_status 0
+expect_eq "$(ls -A tmp | wc -l)" 0 "no copy left in TMPDIR"

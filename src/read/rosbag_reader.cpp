@@ -33,8 +33,9 @@ namespace obc::dataset {
 
 namespace {
 
-/// The file librosbag opens: the input's own path, or a temporary copy deleted afterwards, at
-/// most OBC_SPOOL_LIMIT bytes long, as the copies of the formats that read their input twice.
+/// The file librosbag opens: the input's own path, or a copy in $TMPDIR, at most
+/// OBC_SPOOL_LIMIT bytes long as the copies of the formats that read their input twice. The copy
+/// is unlinked at once and opened through /proc/self/fd: it is gone with obc however obc ends.
 class BagPath {
 public:
     explicit BagPath(InputFile& in) {
@@ -43,16 +44,18 @@ public:
             return;
         }
         const std::uint64_t limit = InputSpool::limitFromEnvironment();
-        const char* dir = std::getenv("TMPDIR");
-        std::string name = std::string(dir && *dir ? dir : "/tmp") + "/obc-bag-XXXXXX";
-        int fd = ::mkostemp(name.data(), O_CLOEXEC);
-        if (fd < 0)
-            throw Error(ExitCode::io, "cannot create a temporary copy of " + in.name() + ": " +
-                                          std::strerror(errno));
-        path_ = name;
+        const char* tmp = std::getenv("TMPDIR");
+        const std::string dir = tmp && *tmp ? tmp : "/tmp";
+        std::string name = dir + "/obc-bag-XXXXXX";
+        fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+        if (fd_ < 0)
+            throw Error(ExitCode::io, "cannot create a temporary copy of " + in.name() + " in " + dir +
+                                          ": " + std::strerror(errno));
+        ::unlink(name.c_str());
+        path_ = "/proc/self/fd/" + std::to_string(fd_);
         auto fail = [&](const std::string& why) {
-            throw Error(ExitCode::io, "cannot copy " + in.name() + " to " + path_ + ": " + why +
-                                          "; give the bag as a regular file, which is read in place");
+            throw Error(ExitCode::io, "cannot copy " + in.name() + " to a temporary file in " + dir + ": " +
+                                          why + "; give the bag as a regular file, which is read in place");
         };
         try {
             std::uint64_t copied = 0;
@@ -66,32 +69,29 @@ public:
                     fail("the copy would pass the limit of " + bytesForMessage(limit) + " (OBC_SPOOL_LIMIT)");
                 copied += b.size();
                 while (!b.empty()) {
-                    const ssize_t n = ::write(fd, b.data(), b.size());
+                    const ssize_t n = ::write(fd_, b.data(), b.size());
                     if (n < 0 && errno == EINTR) continue;
                     if (n <= 0) fail(std::strerror(errno));
                     in.consume(static_cast<std::size_t>(n));
                     b.remove_prefix(static_cast<std::size_t>(n));
                 }
             }
-            const int closed = ::close(fd);
-            fd = -1;
-            if (closed != 0) fail(std::strerror(errno));
-        } catch (...) {  // the copy is obc's own: removed on every way out
-            if (fd >= 0) ::close(fd);
-            ::unlink(path_.c_str());
+        } catch (...) {  // the destructor does not run when the constructor throws
+            ::close(fd_);
             throw;
         }
     }
     ~BagPath() {
-        if (!path_.empty() && copied()) ::unlink(path_.c_str());
+        if (fd_ >= 0) ::close(fd_);
     }
     BagPath(const BagPath&) = delete;
     BagPath& operator=(const BagPath&) = delete;
     const std::string& path() const { return path_; }
-    bool copied() const { return path_.rfind("/obc-bag-") != std::string::npos; }
+    bool copied() const { return fd_ >= 0; }
 
 private:
     std::string path_;
+    int fd_ = -1;  // the copy's, when there is one
 };
 
 constexpr const char* kTfTypes[] = {"tf2_msgs/TFMessage", "tf/tfMessage"};  // one definition

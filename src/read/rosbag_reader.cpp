@@ -226,6 +226,7 @@ void checkBagRecords(const std::string& path, const std::string& name) {
             }
             if (top && op == 0x05) {
                 if (chunk_size > kMaxChunkBytes) bad(at, "chunk size", chunk_size, "must be at most 1 GiB");
+                if (data_len > kMaxChunkBytes) bad(at, "chunk data length", data_len, "must be at most 1 GiB");
                 messages.clear();
                 last_chunk = at;
                 // the chunk's records, read in one piece (and decompressed) before they are walked

@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -102,7 +101,8 @@ constexpr std::uint32_t kMinTransformBytes = 4 + 8 + 4 + 4 + 7 * 8;
 
 constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 30;  // rosbag's default is 768 KiB
 
-/// A compressed chunk's records, decompressed as librosbag will: exactly `size` bytes.
+/// A compressed chunk's records, decompressed as librosbag will: exactly `size` bytes. The
+/// caller has bounded both sizes by kMaxChunkBytes.
 std::string decompressChunk(const std::string& name, const std::string& where, const std::string& compression,
                             std::string packed, std::uint64_t size) {
     auto corrupt = [&](const std::string& value, const std::string& bound) {
@@ -110,22 +110,21 @@ std::string decompressChunk(const std::string& name, const std::string& where, c
                        "is the bag complete and uncorrupted?");
     };
     // one byte more than the header's size, to tell a chunk that decompresses to more
-    std::unique_ptr<char[]> out(new char[static_cast<std::size_t>(size) + 1]);
-    unsigned int len = static_cast<unsigned int>(size) + 1;
-    if (packed.size() > std::numeric_limits<unsigned int>::max())
-        corrupt(std::to_string(packed.size()) + " bytes", "at most 4 GiB");
+    std::string out(static_cast<std::size_t>(size) + 1, '\0');
+    auto len = static_cast<unsigned int>(out.size());
     const auto packed_len = static_cast<unsigned int>(packed.size());
     if (compression == "bz2") {
-        const int rc = BZ2_bzBuffToBuffDecompress(out.get(), &len, packed.data(), packed_len, 0, 0);
+        const int rc = BZ2_bzBuffToBuffDecompress(out.data(), &len, packed.data(), packed_len, 0, 0);
         if (rc == BZ_OUTBUFF_FULL) corrupt("more than its size " + std::to_string(size), "decompresses to its size");
         if (rc != BZ_OK) corrupt("corrupt (bzip2 error " + std::to_string(rc) + ")", "a bzip2 stream");
     } else {
-        const int rc = roslz4_buffToBuffDecompress(packed.data(), packed_len, out.get(), &len);
+        const int rc = roslz4_buffToBuffDecompress(packed.data(), packed_len, out.data(), &len);
         if (rc == ROSLZ4_OUTPUT_SMALL) corrupt("more than its size " + std::to_string(size), "decompresses to its size");
         if (rc != ROSLZ4_OK) corrupt("corrupt (lz4 error " + std::to_string(rc) + ")", "an lz4 stream");
     }
     if (len != size) corrupt(std::to_string(len) + " bytes decompressed", "its size, " + std::to_string(size));
-    return std::string(out.get(), len);
+    out.resize(len);
+    return out;
 }
 
 /// librosbag trusts the lengths a bag gives: a record whose header or data runs past the end of

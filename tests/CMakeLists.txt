@@ -42,13 +42,12 @@ foreach(script ${OBC_CLI_TESTS})
   endif()
 endforeach()
 
-# The fuzz targets' seed corpora and kept crash inputs, replayed through each target.
-file(GLOB OBC_FUZZ_TARGETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
-foreach(src ${OBC_FUZZ_TARGETS})
-  get_filename_component(name ${src} NAME_WE)
-  string(REGEX REPLACE "^fuzz_" "" short ${name})
-  add_executable(replay_${short} ${src} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
-  target_link_libraries(replay_${short} PRIVATE obc_core obc_cli obc_rosbag_reader)
+# The fuzz targets' seed corpora and kept crash inputs, replayed through each target
+# (cmake/FuzzTargets.cmake: every capture format has one).
+include(FuzzTargets)
+obc_fuzz_targets(OBC_FUZZ_NAMES)
+foreach(short ${OBC_FUZZ_NAMES})
+  obc_add_fuzz_executable(replay_${short} ${short} ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
   string(REPLACE "_" "-" dashed ${short})
   add_test(NAME "fuzz-replay.${dashed}"
            COMMAND replay_${short} ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${dashed}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "obc/fit.hpp"
+#include "obc/per_joint.hpp"
 #include "obc/speed_limit.hpp"
 #include "obc/frame.hpp"
 
@@ -67,6 +68,7 @@ struct SettingSpec {
     const char* bound_note = "";        ///< after the range in its message
     bool zero_ok = false;               ///< 0 stands for a default and is not checked
     double* (*number)(PipelineOptions&) = nullptr;    ///< the setting's number, if it is one
+    PerJoint* (*joints)(PipelineOptions&) = nullptr;  ///< or its value per arm joint
     void (*check)(const PipelineOptions&) = nullptr;  ///< other checks, made before the range's
     const char* json_key = nullptr;     ///< its key in report.json's "settings"; nullptr: none
     SettingValue (*value)(const PipelineOptions&) = nullptr;  ///< its value there (else *number)
@@ -86,6 +88,9 @@ const SettingSpec& settingSpec(std::string_view option_or_key);
 SettingValue settingValue(const SettingSpec& s, const PipelineOptions& o);
 /// report.txt's words for a setting: "window 5 s", "mirror off", "PI kp 0.15".
 std::string settingText(const SettingSpec& s, const PipelineOptions& o);
+/// Throws Error(usage) when the setting's number, or one joint's, is out of its range; the
+/// range check of validateOptions.
+void checkRange(const SettingSpec& s, const PipelineOptions& o);
 
 /// Throws Error(usage) naming the option, its value and the bound when one is out of range.
 void validateOptions(const PipelineOptions& o);

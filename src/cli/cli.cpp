@@ -144,14 +144,23 @@ void addInputOptions(CLI::App* cmd, PipelineOptions& o) {
 }
 
 /// The option of a setting of the table in options.hpp: its name, --help's text and default;
-/// a number passes kDecimal.
+/// a number passes kDecimal, a PerJoint value parsePerJoint.
 template <typename T>
 CLI::Option* addSetting(CLI::App* group, const char* name, T& value) {
     const SettingSpec& s = settingSpec(name);
-    CLI::Option* option = group->add_option(s.option, value, s.help)->type_name(s.placeholder);
-    if (s.show_default) option->capture_default_str();
-    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) option->transform(kDecimal);
-    return option;
+    if constexpr (std::is_same_v<T, PerJoint>) {  // one number, or eight (parsePerJoint)
+        const char* option = s.option;
+        CLI::Option* opt = group->add_option_function<std::string>(
+            option, [&value, option](const std::string& text) { value = parsePerJoint(text, option); }, s.help);
+        opt->type_name(s.placeholder);
+        if (s.show_default) opt->default_str(formatPerJoint(value));
+        return opt;
+    } else {
+        CLI::Option* option = group->add_option(s.option, value, s.help)->type_name(s.placeholder);
+        if (s.show_default) option->capture_default_str();
+        if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) option->transform(kDecimal);
+        return option;
+    }
 }
 
 /// The flag of a setting of the table ("--fit-clipped,!--no-fit-clipped").

@@ -5,5 +5,6 @@ target_sources(obc_core PRIVATE
   joints.cpp
   json_stream.cpp
   numbers.cpp
+  per_joint.cpp
   result_columns.cpp
 )

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "obc/error.hpp"
+#include "obc/joints.hpp"
 #include "obc/numbers.hpp"
 #include "obc/options.hpp"
 #include "obc/smooth.hpp"
@@ -22,6 +23,7 @@ struct Spec {
     }
     Spec& noDefault() { return s.show_default = false, *this; }
     Spec& number(double* (*n)(PipelineOptions&), const char* unit = "") { return s.number = n, s.unit = unit, *this; }
+    Spec& joints(PerJoint* (*n)(PipelineOptions&), const char* unit = "") { return s.joints = n, s.unit = unit, *this; }
     Spec& range(double lo, double hi, const char* note = "") {
         return s.ranged = true, s.lo = lo, s.hi = hi, s.bound_note = note, *this;
     }
@@ -272,6 +274,11 @@ const SettingSpec& settingSpec(std::string_view name) {
 SettingValue settingValue(const SettingSpec& s, const PipelineOptions& o) {
     if (s.value != nullptr) return s.value(o);
     if (s.number != nullptr) return *s.number(const_cast<PipelineOptions&>(o));  // read only
+    if (s.joints != nullptr) {
+        const PerJoint& v = *s.joints(const_cast<PipelineOptions&>(o));
+        if (v.uniform()) return v[0];
+        return std::vector<double>(v.value.data(), v.value.data() + kNumArmJoints);
+    }
     throw std::logic_error(std::string("setting without a value: ") + (s.json_key ? s.json_key : "?"));
 }
 
@@ -282,19 +289,31 @@ std::string settingText(const SettingSpec& s, const PipelineOptions& o) {
     else if (const double* d = std::get_if<double>(&v)) value = formatNumber(*d) + s.unit;
     else if (const long long* n = std::get_if<long long>(&v)) value = std::to_string(*n) + s.unit;
     else if (const std::string* t = std::get_if<std::string>(&v)) value = *t;
+    else if (s.joints != nullptr) value = formatPerJoint(*s.joints(const_cast<PipelineOptions&>(o))) + s.unit;
     else throw std::logic_error(std::string("no report.txt form for ") + s.json_key);
     return std::string(s.text) + " " + value;
+}
+
+void checkRange(const SettingSpec& s, const PipelineOptions& o) {
+    if (!s.ranged) return;
+    auto inRange = [&](double v, const std::string& what) {
+        if (s.zero_ok && v == 0.0) return;
+        if (!(v >= s.lo && v <= s.hi))
+            bad(s.option, v,
+                what + "must be from " + formatNumber(s.lo) + " to " + formatNumber(s.hi) + s.unit + s.bound_note);
+    };
+    auto& opts = const_cast<PipelineOptions&>(o);  // read only
+    if (s.number != nullptr) return inRange(*s.number(opts), "");
+    if (s.joints == nullptr) throw std::logic_error(std::string("a range without a number: ") + s.option);
+    const PerJoint& v = *s.joints(opts);
+    for (int j = 0; j < kNumArmJoints; ++j)
+        inRange(v[j], v.uniform() ? std::string() : "for " + std::string(kArmJointNames[j]) + " it ");
 }
 
 void validateOptions(const PipelineOptions& o) {
     for (const SettingSpec& s : pipelineSettings()) {
         if (s.check != nullptr) s.check(o);
-        if (!s.ranged) continue;
-        const double v = *s.number(const_cast<PipelineOptions&>(o));
-        if (s.zero_ok && v == 0.0) continue;
-        if (!(v >= s.lo && v <= s.hi))
-            bad(s.option, v,
-                "must be from " + formatNumber(s.lo) + " to " + formatNumber(s.hi) + s.unit + s.bound_note);
+        checkRange(s, o);
     }
 }
 

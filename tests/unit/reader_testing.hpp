@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -85,6 +87,34 @@ inline const std::string kRosTfCsvHeader =
     "field.transforms0.transform.translation.z,field.transforms0.transform.rotation.x,"
     "field.transforms0.transform.rotation.y,field.transforms0.transform.rotation.z,"
     "field.transforms0.transform.rotation.w\n";
+
+/// The bytes of a file of obc's sources ("tests/fuzz/corpus/c3d/intel-float.c3d").
+inline std::string sourceFile(const std::string& relative) {
+    std::ifstream f(std::string(OBC_SOURCE_DIR) + "/" + relative, std::ios::binary);
+    if (!f) FAIL("cannot open " << relative);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+/// A format's sample for the registry's tests (test_registry.cpp: detection order, sniffers,
+/// openReader): a small capture of `frames` frames that the format's sniffer takes and no
+/// other's does. Each format registers exactly one, with OBC_FORMAT_SAMPLE at namespace scope
+/// in its test file; the registry's tests fail for a format without one.
+struct FormatSample {
+    std::string format;
+    std::string (*text)();
+    int frames = 1;
+};
+std::vector<FormatSample>& formatSamples();  // (defined in test_registry.cpp)
+struct SampleRegistration {
+    SampleRegistration(const char* format, std::string (*text)(), int frames = 1) {
+        formatSamples().push_back({format, text, frames});
+    }
+};
+#define OBC_FORMAT_SAMPLE_NAME2(line) obc_format_sample_##line
+#define OBC_FORMAT_SAMPLE_NAME(line) OBC_FORMAT_SAMPLE_NAME2(line)
+/// OBC_FORMAT_SAMPLE("bvh", bvhSample) or OBC_FORMAT_SAMPLE("c3d", c3dSample, 3 /* frames */).
+#define OBC_FORMAT_SAMPLE(...) \
+    static const ::obc::testing::SampleRegistration OBC_FORMAT_SAMPLE_NAME(__LINE__)(__VA_ARGS__)
 
 inline const Vec3& at(const Frame& f, Joint j) { return f.joints[static_cast<std::size_t>(j)]; }
 inline double deg(double rad) { return rad * 180.0 / M_PI; }

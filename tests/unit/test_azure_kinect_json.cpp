@@ -279,3 +279,16 @@ TEST_CASE("azure-kinect-json: a skeleton made from NAO angles gives those angles
     const JointVector back = armAngles(r.frames[0], s);
     for (int i = 0; i < 8; ++i) CHECK(back(i) == Approx(q(i)).margin(1e-9));
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string azureSample() {
+    std::string pos;
+    for (int j = 0; j < 32; ++j) pos += std::string(j ? "," : "") + "[" + std::to_string(j) + ",-300,2000]";
+    return "{\"frames\":[{\"bodies\":[{\"body_id\":1,\"joint_positions\":[" + pos +
+           "]}],\"frame_id\":0,\"num_bodies\":1,\"timestamp_usec\":233366}]}";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("azure-kinect-json", azureSample);

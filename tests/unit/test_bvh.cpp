@@ -706,3 +706,20 @@ TEST_CASE("bvh says where it puts the camera, for the turned-away warning", "[bv
     CHECK(r.info.viewpoint ==
           "the camera obc places in front of the first frame (a BVH file has none)");
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string bvhSample() {
+    std::string s = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    for (const char* side : {"Left", "Right"}) {
+        const std::string x = side[0] == 'L' ? "1" : "-1";
+        s += std::string("JOINT ") + side + "Arm\n{\nOFFSET " + x + " 0 0\nCHANNELS 0\nJOINT " + side +
+             "ForeArm\n{\nOFFSET " + x + " 0 0\nCHANNELS 0\nJOINT " + side + "Hand\n{\nOFFSET " + x +
+             " 0 0\nCHANNELS 0\n}\n}\n}\n";
+    }
+    return s + "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n10 20 30\n";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("bvh", bvhSample);

@@ -701,3 +701,11 @@ TEST_CASE("c3d: a --up that disagrees with the body's vertical is warned about",
     // what the report's turned-away warning says of a C3D's camera
     CHECK(ok.info.viewpoint == "a camera looking along the file's +x axis (a C3D file has none)");
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string c3dSample() { return obc::testing::sourceFile("tests/fuzz/corpus/c3d/intel-float.c3d"); }
+
+}  // namespace
+OBC_FORMAT_SAMPLE("c3d", c3dSample, 3);

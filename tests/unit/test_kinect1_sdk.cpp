@@ -282,3 +282,15 @@ TEST_CASE("kinect1-sdk reads the real UTKinect-Action3D recordings", "[kinect1-s
     CHECK(at(f, Joint::left_shoulder).y() < at(f, Joint::right_shoulder).y());
     CHECK(at(f, Joint::head).z() > at(f, Joint::torso).z());
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string kinect1Sample() {
+    std::string s = "190";
+    for (int i = 0; i < 60; ++i) s += "  0." + std::to_string(10 + i);
+    return s + "  \n";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("kinect1-sdk", kinect1Sample);

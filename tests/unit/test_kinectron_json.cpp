@@ -308,3 +308,18 @@ TEST_CASE("kinectron-json: a key given twice in a frame is a data error", "[kine
     CHECK(e.quantity == "key 'record_timestamp'");
     CHECK(e.value == "given twice in one object");
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string kinectronSample() {
+    std::string joints;
+    for (int j = 0; j < 25; ++j)
+        joints += std::string(j ? "," : "") + "{\"cameraX\":0." + std::to_string(10 + j) +
+                  ",\"cameraY\":0.2,\"cameraZ\":2.2}";
+    return "[{\"bodyIndex\":0,\"tracked\":true,\"trackingId\":\"1\",\"joints\":[" + joints +
+           "],\"record_startime\":1518026639637,\"record_timestamp\":11}]";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("kinectron-json", kinectronSample);

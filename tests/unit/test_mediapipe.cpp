@@ -382,3 +382,16 @@ TEST_CASE("mediapipe: a bare array of image landmarks is named for what it is", 
     CHECK(errorOf("[[1, 2, 3]]").hint ==
           "a MediaPipe frame is an object with worldLandmarks or pose_world_landmarks");
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string mediapipeSample() {
+    std::string lm;
+    for (int j = 0; j < 33; ++j)
+        lm += std::string(j ? "," : "") + "{\"x\":" + std::to_string(0.01 * j) + ",\"y\":-0.3,\"z\":0.1,\"visibility\":0.9}";
+    return "{\"timestamp_ms\":0,\"worldLandmarks\":[" + lm + "]}\n";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("mediapipe", mediapipeSample);

@@ -229,3 +229,16 @@ TEST_CASE("mmpose-3d sniffs MMPose's layouts only", "[mmpose-3d]") {
     CHECK_FALSE(mmSpec().sniff("{\"frames\": [{\"time\": 0}]}"));
     CHECK_FALSE(mmSpec().sniff("[{\"joints\": [{\"cameraX\": 1}]}]"));
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string mmposeSample() {
+    std::string kp;
+    for (int k = 0; k < 17; ++k) kp += (k ? ", [" : "[") + std::to_string(k) + ", " + std::to_string(k * k) + ", 1]";
+    return "{\"meta_info\": {\"dataset_name\": \"h36m\"}, \"instance_info\": [{\"frame_id\": 0, "
+           "\"instances\": [{\"keypoints\": [" + kp + "]}]}]}";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("mmpose-3d", mmposeSample);

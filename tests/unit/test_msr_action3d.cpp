@@ -243,3 +243,15 @@ TEST_CASE("msr-action3d reads the real MSR Action3D recordings", "[msr-action3d]
         CHECK(std::abs(deg(m.q.front()(4)) - 90.0) < 35.0);
     }
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string msrSample() {
+    std::string s;
+    for (int i = 0; i < 20; ++i) s += "-0.371736 0.3710" + std::to_string(10 + i) + " 2.674849 0.000000\n";
+    return s;
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("msr-action3d", msrSample);

@@ -419,3 +419,16 @@ TEST_CASE("ntu-skeleton reads the real NTU RGB+D recordings", "[ntu-skeleton][re
               0.3);
     }
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string ntuSample() {
+    std::string s = "1\r\n1\r\n72057594037932033 0 1 1 1 1 0 0.01 -0.25 2\r\n25\r\n";
+    for (int j = 0; j < 25; ++j)
+        s += "0.72 0." + std::to_string(10 + j) + " 3.56 336.5 192.8 1184.5 489.4 0 0 0 0 2\r\n";
+    return s;
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("ntu-skeleton", ntuSample);

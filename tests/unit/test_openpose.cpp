@@ -284,3 +284,15 @@ TEST_CASE("openpose: one keypoints file as the input", "[openpose]") {
     for (int j = 0; j < 8; ++j) CHECK(std::abs(got(j) - c.angles[0](j)) < 1e-9);
     CHECK_FALSE(r->next(f));
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string openposeSample() {
+    std::string k;
+    for (int j = 0; j < 25; ++j) k += std::string(j ? "," : "") + std::to_string(10 * j) + ",-300,2000,0.9";
+    return "{\"version\":1.3,\"people\":[{\"person_id\":[-1],\"pose_keypoints_3d\":[" + k + "]}]}\n";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("openpose", openposeSample);

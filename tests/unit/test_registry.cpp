@@ -1,8 +1,6 @@
 // The registry of formats and detection: names, order, sniffers, and how a format was told.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -12,55 +10,16 @@
 
 using namespace obc;
 
+std::vector<testing::FormatSample>& testing::formatSamples() {
+    static std::vector<FormatSample> all;
+    return all;
+}
+
 namespace {
 
-std::string kinect1Sample() {
-    std::string s = "190";
-    for (int i = 0; i < 60; ++i) s += "  0." + std::to_string(10 + i);
-    return s + "  \n";
-}
-
-std::string msrSample() {
-    std::string s;
-    for (int i = 0; i < 20; ++i) s += "-0.371736 0.3710" + std::to_string(10 + i) + " 2.674849 0.000000\n";
-    return s;
-}
-
-std::string ntuSample() {
-    std::string s = "1\r\n1\r\n72057594037932033 0 1 1 1 1 0 0.01 -0.25 2\r\n25\r\n";
-    for (int j = 0; j < 25; ++j)
-        s += "0.72 0." + std::to_string(10 + j) + " 3.56 336.5 192.8 1184.5 489.4 0 0 0 0 2\r\n";
-    return s;
-}
-
-std::string kinectronSample() {
-    std::string joints;
-    for (int j = 0; j < 25; ++j)
-        joints += std::string(j ? "," : "") + "{\"cameraX\":0." + std::to_string(10 + j) +
-                  ",\"cameraY\":0.2,\"cameraZ\":2.2}";
-    return "[{\"bodyIndex\":0,\"tracked\":true,\"trackingId\":\"1\",\"joints\":[" + joints +
-           "],\"record_startime\":1518026639637,\"record_timestamp\":11}]";
-}
-
-std::string azureSample() {
-    std::string pos;
-    for (int j = 0; j < 32; ++j) pos += std::string(j ? "," : "") + "[" + std::to_string(j) + ",-300,2000]";
-    return "{\"frames\":[{\"bodies\":[{\"body_id\":1,\"joint_positions\":[" + pos +
-           "]}],\"frame_id\":0,\"num_bodies\":1,\"timestamp_usec\":233366}]}";
-}
-
-std::string rosSample() {
-    std::string s = testing::kRosTfCsvHeader;
-    const char* names[15] = {"head",       "neck",      "torso",      "left_shoulder",
-                             "left_elbow", "left_hand", "right_shoulder", "right_elbow",
-                             "right_hand", "left_hip",  "left_knee",  "left_foot",
-                             "right_hip",  "right_knee", "right_foot"};
-    for (int i = 0; i < 15; ++i)
-        s += "1000,1,1000,/openni_depth_frame,/" + std::string(names[i]) + "_1,2.0,0." +
-             std::to_string(10 + i) + ",0.5,0,0,0,1\n";
-    return s;
-}
-
+// The samples of the formats without a test file of their own (obc's CSV formats, read by
+// WideCsv; the ROS bag reader, tested by tests/cli/t_rosbag.sh); every other format's test
+// file registers its own.
 std::string skeletonCsvSample() {
     std::string s = "time";
     for (const char* j : {"left_shoulder", "left_elbow", "left_hand", "right_shoulder",
@@ -76,73 +35,46 @@ std::string anglesSample() {
            "RShoulderRoll,RElbowYaw,RElbowRoll\n0,0.5,0.4,-0.1,-0.3,1,-0.6,0.4,0.8\n";
 }
 
-std::string skeletonJsonSample() {
-    return R"({"time": 0, "left_shoulder": [2.5, -0.17, 1], "left_elbow": [2.4, -0.4, 1], )"
-           R"("left_hand": [2.2, -0.5, 1.1], "right_shoulder": [2.4, 0.17, 1], )"
-           R"("right_elbow": [2.4, 0.4, 1], "right_hand": [2.2, 0.5, 1.1]})"
-           "\n";
-}
-
 /// A bag of one message holding one frame's 15 transforms (python3-rosbag wrote it).
-std::string rosbagSample() {
-    std::ifstream f(std::string(OBC_SOURCE_DIR) + "/tests/fuzz/corpus/rosbag/one_frame.bag",
-                    std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-}
+std::string rosbagSample() { return testing::sourceFile("tests/fuzz/corpus/rosbag/one_frame.bag"); }
 
-std::string c3dSample() {
-    std::ifstream f(std::string(OBC_SOURCE_DIR) + "/tests/fuzz/corpus/c3d/intel-float.c3d", std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(f), {});
-}
+}  // namespace
+OBC_FORMAT_SAMPLE("skeleton-csv", skeletonCsvSample);
+OBC_FORMAT_SAMPLE("angles-csv", anglesSample);
+OBC_FORMAT_SAMPLE("rosbag", rosbagSample);
 
-std::string mediapipeSample() {
-    std::string lm;
-    for (int j = 0; j < 33; ++j)
-        lm += std::string(j ? "," : "") + "{\"x\":" + std::to_string(0.01 * j) + ",\"y\":-0.3,\"z\":0.1,\"visibility\":0.9}";
-    return "{\"timestamp_ms\":0,\"worldLandmarks\":[" + lm + "]}\n";
-}
-
-std::string openposeSample() {
-    std::string k;
-    for (int j = 0; j < 25; ++j) k += std::string(j ? "," : "") + std::to_string(10 * j) + ",-300,2000,0.9";
-    return "{\"version\":1.3,\"people\":[{\"person_id\":[-1],\"pose_keypoints_3d\":[" + k + "]}]}\n";
-}
-
-std::string bvhSample() {
-    std::string s = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
-    for (const char* side : {"Left", "Right"}) {
-        const std::string x = side[0] == 'L' ? "1" : "-1";
-        s += std::string("JOINT ") + side + "Arm\n{\nOFFSET " + x + " 0 0\nCHANNELS 0\nJOINT " + side +
-             "ForeArm\n{\nOFFSET " + x + " 0 0\nCHANNELS 0\nJOINT " + side + "Hand\n{\nOFFSET " + x +
-             " 0 0\nCHANNELS 0\n}\n}\n}\n";
-    }
-    return s + "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n10 20 30\n";
-}
-
-std::string mmposeSample() {
-    std::string kp;
-    for (int k = 0; k < 17; ++k) kp += (k ? ", [" : "[") + std::to_string(k) + ", " + std::to_string(k * k) + ", 1]";
-    return "{\"meta_info\": {\"dataset_name\": \"h36m\"}, \"instance_info\": [{\"frame_id\": 0, "
-           "\"instances\": [{\"keypoints\": [" + kp + "]}]}]}";
-}
+namespace {
 
 struct Sample {
-    const char* format;
+    std::string format;
     std::string text;
     int frames = 1;  ///< how many frames the sample holds
 };
 
-/// One sample of each format, in the registry's order.
+/// The registered sample of each format, in the registry's order; the test fails for a format
+/// with no sample or two.
 std::vector<Sample> samples() {
-    return {{"skeleton-csv", skeletonCsvSample()},   {"angles-csv", anglesSample()},
-            {"ros-tf-csv", rosSample()},             {"rosbag", rosbagSample()},
-            {"kinect1-sdk", kinect1Sample()},
-            {"msr-action3d", msrSample()},           {"ntu-skeleton", ntuSample()},
-            {"kinectron-json", kinectronSample()},   {"azure-kinect-json", azureSample()},
-            {"mediapipe", mediapipeSample()},        {"openpose", openposeSample()},
-            {"bvh", bvhSample()},                    {"mmpose-3d", mmposeSample()},
-            {"c3d", c3dSample(), 3},
-            {"skeleton-json", skeletonJsonSample()}};
+    std::vector<Sample> out;
+    for (const FormatSpec& f : formats()) {
+        int found = 0;
+        for (const testing::FormatSample& s : testing::formatSamples())
+            if (s.format == f.name) {
+                out.push_back({s.format, s.text(), s.frames});
+                ++found;
+            }
+        INFO("the samples registered for " << f.name << " (OBC_FORMAT_SAMPLE in its test file)");
+        REQUIRE(found == 1);
+    }
+    REQUIRE(out.size() == testing::formatSamples().size());  // no sample of an unknown format
+    return out;
+}
+
+/// The registered sample of `format`.
+std::string sampleOf(const std::string& format) {
+    for (const testing::FormatSample& s : testing::formatSamples())
+        if (s.format == format) return s.text();
+    FAIL("no sample of " << format);
+    return {};
 }
 
 }  // namespace
@@ -194,7 +126,7 @@ TEST_CASE("openReader detects each format by content, says so in its info, and r
 
 TEST_CASE("openReader says when the format came from --format or from the extension",
           "[registry]") {
-    const std::string text = msrSample();  // fromMemory does not copy
+    const std::string text = sampleOf("msr-action3d");  // fromMemory does not copy
     ReaderOptions o;
     o.format = "msr-action3d";
     auto given = InputFile::fromMemory(text, "<sample>");
@@ -216,7 +148,7 @@ TEST_CASE("a dataset reader chosen by --format fails on another format with a Da
           "[registry]") {
     ReaderOptions o;
     o.format = "msr-action3d";
-    const std::string text = kinect1Sample();  // fromMemory does not copy
+    const std::string text = sampleOf("kinect1-sdk");  // fromMemory does not copy
     auto in = InputFile::fromMemory(text, "<sample>");
     auto r = openReader(*in, o);
     Frame f;
@@ -236,7 +168,7 @@ TEST_CASE("options a format ignores are reported", "[registry]") {
     o.joint_map = "left_shoulder=x";
     o.rate_hz = 20;
     o.hand_joint = true;
-    const std::string text = rosSample();
+    const std::string text = sampleOf("ros-tf-csv");
     auto in = InputFile::fromMemory(text, "<sample>");
     auto r = openReader(*in, o);
     Frame f;

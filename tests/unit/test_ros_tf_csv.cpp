@@ -311,3 +311,21 @@ TEST_CASE("ros-tf-csv sniffs the rostopic header", "[ros-tf-csv]") {
     CHECK_FALSE(spec.sniff("%time,field.data\n1,2\n"));
     CHECK(spec.extensions.empty());
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string rosSample() {
+    std::string s = obc::testing::kRosTfCsvHeader;
+    const char* names[15] = {"head",       "neck",      "torso",      "left_shoulder",
+                             "left_elbow", "left_hand", "right_shoulder", "right_elbow",
+                             "right_hand", "left_hip",  "left_knee",  "left_foot",
+                             "right_hip",  "right_knee", "right_foot"};
+    for (int i = 0; i < 15; ++i)
+        s += "1000,1,1000,/openni_depth_frame,/" + std::string(names[i]) + "_1,2.0,0." +
+             std::to_string(10 + i) + ",0.5,0,0,0,1\n";
+    return s;
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("ros-tf-csv", rosSample);

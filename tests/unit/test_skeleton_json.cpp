@@ -84,3 +84,16 @@ TEST_CASE("skeleton-json: a member besides \"frames\" over the bound is named as
         CHECK(e.bound == "one frame must be smaller than that");
     }
 }
+
+// The registry's sample of the format (test_registry.cpp).
+namespace {
+
+std::string skeletonJsonSample() {
+    return R"({"time": 0, "left_shoulder": [2.5, -0.17, 1], "left_elbow": [2.4, -0.4, 1], )"
+           R"("left_hand": [2.2, -0.5, 1.1], "right_shoulder": [2.4, 0.17, 1], )"
+           R"("right_elbow": [2.4, 0.4, 1], "right_hand": [2.2, 0.5, 1.1]})"
+           "\n";
+}
+
+}  // namespace
+OBC_FORMAT_SAMPLE("skeleton-json", skeletonJsonSample);

@@ -151,7 +151,15 @@ CLI::Option* addSetting(CLI::App* group, const char* name, T& value) {
     if constexpr (std::is_same_v<T, PerJoint>) {  // one number, or eight (parsePerJoint)
         const char* option = s.option;
         CLI::Option* opt = group->add_option_function<std::string>(
-            option, [&value, option](const std::string& text) { value = parsePerJoint(text, option); }, s.help);
+            option,
+            [&value, option](const std::string& text) {
+                try {
+                    value = parsePerJoint(text, option);
+                } catch (const Error& e) {
+                    throw CLI::ValidationError(e.what());  // a usage error, as CLI11's own
+                }
+            },
+            s.help);
         opt->type_name(s.placeholder);
         if (s.show_default) opt->default_str(formatPerJoint(value));
         return opt;

@@ -26,8 +26,8 @@ struct PipelineOptions {
     double window_s = 5.0;                        ///< window length T [s]
     TimeBase time_base = TimeBase::absolute;      ///< primitives at elapsed time, or since window start
     PrimitiveLibrary library;                     ///< R_i(t) = cos(w_i t)
-    double kp = 0.15;                             ///< PI proportional gain
-    double ki = 0.00001;                          ///< PI integral gain
+    PerJoint kp = 0.15;                           ///< PI proportional gain, per joint
+    PerJoint ki = 0.00001;                        ///< PI integral gain, per joint
     SpeedLimit speed_limit = SpeedLimit::noload;
     double speed_fraction = 1.0;                  ///< with `nominal`: this fraction of it
     double lead_in_s = 1.0;                       ///< commands.json: time to reach the first pose [s]

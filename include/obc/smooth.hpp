@@ -1,6 +1,7 @@
 // Smoothing (layer 1, stages): the PI regulator that removes the jumps between windows.
 #pragma once
 
+#include "obc/per_joint.hpp"
 #include "obc/types.hpp"
 
 namespace obc {
@@ -10,12 +11,13 @@ namespace obc {
 ///   regulated += kp*error + ki*integral; last_error = error.
 class PiRegulator {
 public:
-    PiRegulator(double kp, double ki) : kp_(kp), ki_(ki) {}
+    /// Gains per joint (a number: the same for all).
+    PiRegulator(const PerJoint& kp, const PerJoint& ki) : kp_(kp), ki_(ki) {}
     JointVector step(const JointVector& desired);
     const JointVector& regulated() const { return regulated_; }
 
 private:
-    double kp_, ki_;
+    PerJoint kp_, ki_;
     JointVector regulated_ = JointVector::Zero();
     JointVector integral_ = JointVector::Zero();
     JointVector last_error_ = JointVector::Zero();

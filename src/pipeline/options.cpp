@@ -62,13 +62,16 @@ void checkLibrary(const PipelineOptions& o) {
 }
 
 void checkGains(const PipelineOptions& o) {
-    if (!piGainsAccepted(o.kp, o.ki))
-        throw Error(ExitCode::usage,
-                    "--kp " + formatNumber(o.kp) + " --ki " + formatNumber(o.ki) + ": the PI regulator needs " +
-                        kPiGainsRegion + " (" +
-                        (piGainsStable(o.kp, o.ki) ? "these gains make it change sign every sample"
-                                                   : "these gains make it diverge") +
-                        "; see man obc)");
+    const bool uniform = o.kp.uniform() && o.ki.uniform();
+    for (int j = 0; j < kNumArmJoints; ++j)
+        if (!piGainsAccepted(o.kp[j], o.ki[j]))
+            throw Error(ExitCode::usage,
+                        "--kp " + formatNumber(o.kp[j]) + " --ki " + formatNumber(o.ki[j]) +
+                            (uniform ? "" : " for " + std::string(kArmJointNames[j])) +
+                            ": the PI regulator needs " + kPiGainsRegion + " (" +
+                            (piGainsStable(o.kp[j], o.ki[j]) ? "these gains make it change sign every sample"
+                                                             : "these gains make it diverge") +
+                            "; see man obc)");
 }
 
 void checkUser(const PipelineOptions& o) {
@@ -105,14 +108,15 @@ std::vector<SettingSpec> thesisSettings() {
                   })
             .label("Primitive frequencies"),
         Spec("--kp", "GAIN",
-             "PI regulator proportional gain KP; with --ki inside the region where the regulator converges "
-             "without changing sign every sample: 0 <= KI < KP < 2 and KI >= KP - 1")
-            .number([](O& o) { return &o.kp; })
+             "PI regulator proportional gain KP, one for all joints or eight in joint order; with --ki inside "
+             "the region where the regulator converges without changing sign every sample: 0 <= KI < KP < 2 "
+             "and KI >= KP - 1")
+            .joints([](O& o) { return &o.kp; })
             .json("kp")
             .label("PI gain KP")
             .text("PI kp"),
-        Spec("--ki", "GAIN", "PI regulator integral gain KI (see --kp)")
-            .number([](O& o) { return &o.ki; })
+        Spec("--ki", "GAIN", "PI regulator integral gain KI, one or eight (see --kp)")
+            .joints([](O& o) { return &o.ki; })
             .check(checkGains)
             .json("ki")
             .label("PI gain KI")

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "obc/error.hpp"
+#include "obc/options.hpp"
 #include "obc/smooth.hpp"
 
 using namespace obc;
@@ -40,6 +42,42 @@ TEST_CASE("PI regulator: joints are independent and follow the scalar recurrence
         }
     }
     CHECK(pi.regulated()(6) == 0.0);  // a zero input keeps its joint at exactly zero
+}
+
+TEST_CASE("PI regulator: gains per joint, each joint its own scalar recurrence", "[pi]") {
+    const PerJoint kp = parsePerJoint("0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8", "--kp");
+    const PerJoint ki = parsePerJoint("0,0.01,0.02,0.03,0.04,0.05,0.06,0.07", "--ki");
+    PiRegulator pi(kp, ki);
+    double reg[8] = {}, integral[8] = {}, last[8] = {};
+    for (int i = 0; i < 300; ++i) {
+        const JointVector in = JointVector::Constant(std::sin(0.02 * i));
+        const JointVector r = pi.step(in);
+        for (int j = 0; j < 8; ++j) {
+            const double e = in(j) - reg[j];
+            integral[j] += last[j];
+            reg[j] += (0.1 * (j + 1)) * e + (0.01 * j) * integral[j];
+            last[j] = e;
+            REQUIRE(r(j) == Approx(reg[j]).margin(1e-15));
+        }
+    }
+}
+
+TEST_CASE("PI gains per joint: each joint's pair is checked, the refusal names the joint", "[pi]") {
+    PipelineOptions o;
+    o.kp = parsePerJoint("0.15,0.15,0.15,0.15,0.15,0.15,0.15,1.5", "--kp");
+    try {
+        validateOptions(o);
+        FAIL("no error");
+    } catch (const Error& e) {
+        CHECK(e.code() == ExitCode::usage);
+        CHECK(std::string(e.what()).rfind("--kp 1.5 --ki 1e-05 for RElbowRoll: the PI regulator needs", 0) == 0);
+    }
+    o.kp = 1.5;  // the same gain for all: no joint named
+    CHECK_THROWS_WITH(validateOptions(o), Catch::StartsWith("--kp 1.5 --ki 1e-05: the PI regulator needs"));
+    o.kp = parsePerJoint("0.15,0.2,0.3,0.4,0.5,0.6,0.7,0.8", "--kp");
+    CHECK_NOTHROW(validateOptions(o));
+    CHECK(settingText(settingSpec("--kp"), o) == "PI kp 0.15,0.2,0.3,0.4,0.5,0.6,0.7,0.8");
+    CHECK(std::get<double>(settingValue(settingSpec("--ki"), o)) == 0.00001);
 }
 
 namespace {

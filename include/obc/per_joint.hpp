@@ -27,7 +27,8 @@ struct PerJoint {
 };
 
 /// An option's text: one number ("0.15") or eight separated by commas, each a plain decimal
-/// number (parseOptionNumber). Throws Error(usage) naming `option` otherwise.
+/// number (parseOptionNumber). Throws Error(usage) naming `option` and the field that is not a
+/// number, or the count when it is neither one nor eight.
 PerJoint parsePerJoint(std::string_view text, const char* option);
 /// "0.15" for a uniform value, else the eight numbers separated by commas.
 std::string formatPerJoint(const PerJoint& v);

@@ -203,9 +203,9 @@ expect_status 0
 
 
 # --kp and --ki per joint: one number or eight, each joint's pair checked
-usage_fails "--kp gives 2 values: must give one, or eight (one per arm joint)" --kp 0.1,0.2
-usage_fails "--kp is '0.1,,0.2': must be one number, or eight separated by commas" --kp 0.1,,0.2
-usage_fails "--ki is 'nan': must be one number, or eight separated by commas" --ki nan
+usage_fails "--kp gives 2 values: must give one, or eight (one per arm joint" --kp 0.1,0.2
+usage_fails "--kp: '' is not a plain decimal number (digits, an optional point and exponent) in '0.1,,0.2'" --kp 0.1,,0.2
+usage_fails "--ki: 'nan' is not a plain decimal number" --ki 0.1,nan,0,0,0,0,0,0
 usage_fails "--kp 1.7 --ki 1e-05 for RElbowRoll: the PI regulator needs" --kp 0.1,0.2,0.3,0.4,0.5,0.6,0.7,1.7
 rm -rf pj
 run "$OBC" fit "$DATA/wave.csv" -o pj -q --kp 0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8 --ki 0.00001

@@ -58,15 +58,18 @@ TEST_CASE("parsePerJoint takes one number for all joints or eight in joint order
 }
 
 TEST_CASE("parsePerJoint refuses what is not one or eight plain numbers", "[per_joint]") {
-    const std::string shape = "--gain is '";
-    for (const char* bad : {"", ",", "1,", ",1", "1,,2", "nan", "inf", "0x1", " 1", "1,2,3,4,5,6,7,8,9", "a"}) {
+    const std::string nan = "--gain: 'nan' is not a plain decimal number (digits, an optional point and exponent)";
+    CHECK(usageMessage("nan") == nan);
+    CHECK(usageMessage("1,nan,2,3,4,5,6,7") == nan + " in '1,nan,2,3,4,5,6,7'");
+    CHECK(usageMessage("").rfind("--gain: '' is not a plain decimal number", 0) == 0);
+    for (const char* bad : {",", "1,", ",1", "1,,2", "inf", "0x1", " 1", "a", "1e"}) {
         INFO(bad);
-        const std::string m = usageMessage(bad);
-        CHECK(m.rfind(shape, 0) == 0);
-        CHECK(m.find("must be one number, or eight separated by commas") != std::string::npos);
+        CHECK(usageMessage(bad).find("is not a plain decimal number") != std::string::npos);
     }
-    CHECK(usageMessage("1,2") == "--gain gives 2 values: must give one, or eight (one per arm joint)");
-    CHECK(usageMessage("1,2,3,4,5,6,7").find("gives 7 values") != std::string::npos);
+    const std::string count = " values: must give one, or eight (one per arm joint, LShoulderPitch to RElbowRoll)";
+    CHECK(usageMessage("1,2") == "--gain gives 2" + count);
+    CHECK(usageMessage("1,2,3,4,5,6,7") == "--gain gives 7" + count);
+    CHECK(usageMessage("1,2,3,4,5,6,7,8,9") == "--gain gives 9" + count);
 }
 
 TEST_CASE("a per-joint setting: its range per joint, its report value and words", "[per_joint]") {

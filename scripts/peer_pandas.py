@@ -125,11 +125,12 @@ def fit_windows(R, H, win):
     return alpha, win[starts], sample_window, ok
 
 
-def pi_regulate(desired):
-    """The PI regulator of Appendix B, one step per sample, all state from 0."""
+def pi_regulate(desired, start):
+    """The PI regulator of Appendix B, one step per sample: the output starts at `start` (0 in
+    the thesis; obc's safe command stage starts it at the posture), integral and error at 0."""
     n, m = desired.shape
     out = np.empty_like(desired)
-    regulated = np.zeros(m)
+    regulated = np.array(start, dtype=float)
     integral = np.zeros(m)
     last_error = np.zeros(m)
     for i in range(n):
@@ -158,7 +159,7 @@ def speed_limit(t, p, v):
     return out
 
 
-def run(capture, out_dir, timings, exact=False):
+def run(capture, out_dir, timings, exact=False, regulator_start=(0.0,) * 8):
     t0 = _time.perf_counter()
     # pandas' default float parser may be one ulp off; round_trip parses exactly, more slowly.
     df = pd.read_csv(capture, float_precision="round_trip" if exact else None)
@@ -178,7 +179,7 @@ def run(capture, out_dir, timings, exact=False):
     timings["fit"] = _time.perf_counter() - t0
 
     t0 = _time.perf_counter()
-    regulated = pi_regulate(composed)
+    regulated = pi_regulate(composed, regulator_start)
     timings["pi"] = _time.perf_counter() - t0
 
     t0 = _time.perf_counter()
@@ -212,9 +213,15 @@ def main(argv):
     ap.add_argument("--exact", action="store_true",
                     help="parse numbers exactly (correctly rounded), for cross-checks")
     ap.add_argument("--timings", action="store_true", help="print the time of each stage to stderr")
+    ap.add_argument("--regulator-start", default="0,0,0,0,0,0,0,0", metavar="ANGLES",
+                    help="the regulator's first output, eight angles [rad] (obc's safe stage: "
+                         "the posture's, commands.json's postureAngles)")
     args = ap.parse_args(argv)
     timings = {}
-    frames, windows, truncated = run(args.capture, args.output, timings, args.exact)
+    start = [float(x) for x in args.regulator_start.split(",")]
+    if len(start) != 8:
+        ap.error("--regulator-start needs eight angles")
+    frames, windows, truncated = run(args.capture, args.output, timings, args.exact, start)
     if args.timings:
         stages = " ".join(f"{k}={v:.3f}s" for k, v in timings.items())
         print(f"peer: {frames} frames, {windows} windows ({truncated} truncated); {stages}",

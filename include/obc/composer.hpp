@@ -30,6 +30,10 @@ class Composer {
 public:
     /// `input_name` names the input in data errors.
     Composer(const PipelineOptions& options, std::vector<WindowSink*> sinks, std::string input_name = {});
+    /// The regulator's output before the first sample: 0 (the thesis, whose robot started at
+    /// zero angles) unless set here, before the first add(); the safe command stage sets the
+    /// posture's angles, where the robot is.
+    void startRegulatorAt(const JointVector& q_rad) { pi_.startAt(q_rad); }
     void add(const AngleSample& s);
     /// Closes the last window (partial when shorter than T).
     void finish();

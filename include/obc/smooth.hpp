@@ -14,6 +14,9 @@ public:
     /// Gains per joint (a number: the same for all).
     PiRegulator(const PerJoint& kp, const PerJoint& ki) : kp_(kp), ki_(ki) {}
     JointVector step(const JointVector& desired);
+    /// The output before the first step (0 unless set: the thesis' robot started at zero
+    /// angles); the integral and the last error stay 0.
+    void startAt(const JointVector& regulated) { regulated_ = regulated; }
     const JointVector& regulated() const { return regulated_; }
 
 private:

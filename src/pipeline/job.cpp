@@ -100,11 +100,14 @@ private:
     BoundedChannel<WindowText>& spare_;
 };
 
-/// Stages 2-5, the AngleStream and the Composer, into `writers`: on this thread, or
-/// (`threaded`) on a thread of their own that hands each window over a channel.
-RunTotals compose(AngleStream& stream, const PipelineOptions& opt, RunWriters& writers, bool threaded) {
+/// The AngleStream and the Composer (its regulator started at `regulator_start_rad`) into
+/// `writers`: on this thread, or (`threaded`) on a thread of their own that hands each window
+/// over a channel.
+RunTotals compose(AngleStream& stream, const PipelineOptions& opt, const JointVector& regulator_start_rad,
+                  RunWriters& writers, bool threaded) {
     auto fit = [&](WindowSink& into) {
         Composer composer(opt, {&into}, stream.name());
+        composer.startRegulatorAt(regulator_start_rad);
         AngleSample s;
         while (stream.next(s)) composer.add(s);
         composer.finish();
@@ -326,7 +329,10 @@ void FitWriters::makeCommandFeed() {
 
 void FitWriters::run(FitInput& input, RunReport& rep) {
     RunWriters writers(job_.options.lead_in_s, traj_csv_.get(), cmd_csv_.get(), cmd_json_.get(), sinks_);
-    rep.totals = compose(*input.stream, job_.options, writers, input.threaded);
+    // The safe stage's regulator starts where the robot is, at the posture; the plain stage's
+    // at 0, as the thesis'.
+    const JointVector start = safe_ ? job_.command.posture.angles_rad : JointVector::Zero();
+    rep.totals = compose(*input.stream, job_.options, start, writers, input.threaded);
     input.ahead.reset();  // its thread is done with the reader
     if (command_stage_) {
         command_stage_->finish();

@@ -20,8 +20,22 @@ for f in wave.csv wave.jsonl wave-angles.csv table2.csv dropouts.csv; do
   for c in commands.csv commands.json; do
     if cmp -s "plain-$name/$c" "$PLAIN/$name/$c"; then pass; else fail "--command-stage plain: $name/$c differs"; fi
   done
-  # trajectory.csv is the composition's whichever stage plays it
-  if cmp -s "plain-$name/trajectory.csv" "safe-$name/trajectory.csv"; then pass; else fail "$name: trajectory.csv depends on the stage"; fi
+  # trajectory.csv's human and composed angles are the composition's whichever stage plays it;
+  # the safe stage's regulator starts at the posture (its first row by hand: integral and last
+  # error 0, regulated = P + kp (composed - P)), the plain stage's at 0, as the thesis'
+  /usr/bin/python3 - "plain-$name" "safe-$name" <<'PYEOF' && pass || fail "$name: trajectory.csv's start or composition depends on the stage"
+import csv, json, sys
+plain, safe = (list(csv.DictReader(open(d + "/trajectory.csv"))) for d in sys.argv[1:3])
+assert len(plain) == len(safe) > 0
+fixed = [c for c in plain[0] if c == "time" or c.endswith("_human") or c.endswith("_composed")]
+assert all(p[c] == q[c] for p, q in zip(plain, safe) for c in fixed), "the composition differs"
+cmd = json.load(open(sys.argv[2] + "/commands.json"))
+for j, n in enumerate(cmd["names"]):
+    c = float(safe[0][n + "_composed"])
+    for rows, start in ((safe, cmd["postureAngles"][j]), (plain, 0.0)):
+        want = start + 0.15 * (c - start)
+        assert abs(float(rows[0][n + "_regulated"]) - want) < 1e-12, (n, rows[0][n + "_regulated"], want)
+PYEOF
 done
 grep -q '"stage": "safe"' safe-wave/report.json && pass || fail "report.json lacks the safe stage"
 grep -q '"command_stage": {"stage": "plain"}' plain-wave/report.json && pass || fail "report.json lacks the plain stage"

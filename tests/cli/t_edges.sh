@@ -169,7 +169,10 @@ if grep -q -- "--command-rate auto" stderr; then fail "a steady capture is warne
 
 # --- --tempo auto at its cap: warned -------------------------------------------------------
 rm -rf slow
-run "$OBC" fit "$DATA/wave.csv" -o slow --tempo auto --speed-limit 0.01 --accel-limit 0.1
+# an arm swung by 1 rad every frame, 30 times a second, followed closely by the fidelity preset
+awk 'BEGIN { print "time,LShoulderPitch,LShoulderRoll,LElbowYaw,LElbowRoll,RShoulderPitch,RShoulderRoll,RElbowYaw,RElbowRoll"
+             for (i = 0; i < 60; i++) printf "%.6f,%d.5,0.3,0,-0.5,1.2,-0.3,0,0.5\n", i / 30, i % 2 }' > swung.csv
+run "$OBC" fit swung.csv -o slow --preset fidelity --tempo auto --speed-limit 0.01 --accel-limit 0.1
 expect_status 0
 expect_stderr_re "--tempo auto needs a factor of [0-9]+ to keep the target within the limits, more than 100"
 

@@ -64,10 +64,20 @@ for c in "${cases[@]}"; do
   run "$OBC" fit "$name.csv" -o "obc_$name"
   expect_status 0
   expect_file "obc_$name/trajectory.csv"
-  run "$PY" "$PEER" --exact "$name.csv" -o "peer_$name"
+  # the safe stage's regulator starts at the posture (commands.json's postureAngles)
+  start=$("$PY" -c 'import json, sys; print(",".join(repr(a) for a in json.load(open(sys.argv[1]))["postureAngles"]))' \
+          "obc_$name/commands.json")
+  run "$PY" "$PEER" --exact "$name.csv" -o "peer_$name" --regulator-start "$start"
   expect_status 0
   expect_file "peer_$name/trajectory.csv"
   if [ -f "obc_$name/trajectory.csv" ] && [ -f "peer_$name/trajectory.csv" ]; then
     compare "obc_$name/trajectory.csv" "peer_$name/trajectory.csv" "$name capture"
   fi
 done
+
+# the plain stage keeps the thesis' regulator, started at 0
+run "$OBC" fit clean.csv -o obc_plain --command-stage plain
+expect_status 0
+run "$PY" "$PEER" --exact clean.csv -o peer_plain
+expect_status 0
+compare obc_plain/trajectory.csv peer_plain/trajectory.csv "clean capture, plain stage"

@@ -20,6 +20,7 @@
 #include "obc/job.hpp"
 #include "obc/limits.hpp"
 #include "obc/output.hpp"
+#include "obc/posture.hpp"
 #include "obc/writers.hpp"
 
 using namespace obc;
@@ -33,10 +34,14 @@ std::string tempDir(const char* tag) {
 }  // namespace
 
 TEST_CASE("trajectory.csv and weights.csv obey the composition, the PI recurrence and the limits", "[writers]") {
+    // the safe stage's regulator starts at the posture (StandInit), the plain stage's at 0
+    const auto stage = GENERATE(CommandStageKind::safe, CommandStageKind::plain);
+    const double start = stage == CommandStageKind::safe ? namedPosture("StandInit").angles_rad(0) : 0.0;
     const std::string dir = tempDir("traj");
     FitJob job;
     job.input = std::string(OBC_SOURCE_DIR) + "/data/wave.csv";
     job.output_dir = dir;
+    job.command.stage = stage;
     job.options.speed_limit = SpeedLimit::off;  // then command = clip(regulated) exactly
     runFit(job);
 
@@ -57,7 +62,7 @@ TEST_CASE("trajectory.csv and weights.csv obey the composition, the PI recurrenc
     t.read_header(io::ignore_extra_column, "time", "LShoulderPitch_human", "LShoulderPitch_composed",
                   "LShoulderPitch_regulated", "LShoulderPitch_command");
     double time, human, composed, regulated, command;
-    double t0 = NAN, reg = 0, integral = 0, last_error = 0;
+    double t0 = NAN, reg = start, integral = 0, last_error = 0;
     const double w[5] = {0.25, 0.5, 1, 2, 4};
     const auto& lim = naoArmLimits()[0];
     int rows = 0;

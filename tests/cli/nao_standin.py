@@ -12,10 +12,15 @@ Every call is appended to $FAKE_LOG as a JSON line {"t": time.time(), "call": "M
                    done at the second poll)
   FAKE_FAIL_AT     the motion posted N-th (from 1) fails while it plays
   FAKE_POSTURE_OK  0: goToPosture returns False
+
+A blocking wait (ALProxy.wait(task, timeout_ms), future.wait(timeout_ms) and future.value())
+holds the signals back until it returns, as NAOqi's own calls into C++ do: a player that waits
+that way notices Ctrl-C only when the wait ends.
 """
 import json
 import math
 import os
+import signal
 import time
 
 STANDINIT = [x * math.pi / 180 for x in (80, 20, -80, -60, 80, -20, 80, 60)]
@@ -52,6 +57,18 @@ class _Task(object):
 _tasks = {}
 
 
+def _block(task, timeout_ms):
+    """Waits for the task (at most timeout_ms, 0: no limit) with SIGINT and SIGTERM held."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        end = time.time() + timeout_ms / 1000.0 if timeout_ms else None
+        while task.running() and (end is None or time.time() < end):
+            time.sleep(0.001)
+    finally:
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, held)
+
+
 def _reply(module, name, args):
     if name == "getCollisionProtectionEnabled":
         return _state["protection"] == "on"
@@ -67,6 +84,11 @@ def _reply(module, name, args):
     if name == "isRunning":
         task = _tasks.get(args[0])
         return task.running() if task else False
+    if name == "wait":
+        task = _tasks.get(args[0])
+        if task:
+            _block(task, args[1])
+        return True
     if name == "stop":
         task = _tasks.get(args[0])
         if task:
@@ -129,6 +151,14 @@ class _Future(object):
 
     def error(self):
         return getattr(self, "_error", "")
+
+    def wait(self, timeout_ms=0):
+        log("future.wait", self._task.id, timeout_ms)
+        _block(self._task, timeout_ms)
+
+    def value(self, timeout_ms=0):
+        log("future.value", self._task.id)
+        _block(self._task, timeout_ms)
 
     def cancel(self):
         log("future.cancel", self._task.id)

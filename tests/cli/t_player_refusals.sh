@@ -43,7 +43,7 @@ expect_file calls.log
 
 # colliding keys in report.json
 variant colliding 'r["command_stage"]["keys_colliding"] = 2; r["command_stage"]["colliding"] = [{"key": 40, "time_s": 1.3333, "pair": "LForearm-torso", "distance_m": 0.004}, {"key": 41, "time_s": 1.3667, "pair": "LForearm-torso", "distance_m": 0.006}]'
-refuses colliding "play-on-nao: error: colliding/report.json lists 2 keys in collision with the body (first: key 40 at 1.3333 s, LForearm-torso, 0.004 m): refusing to play"
+refuses colliding "play-on-nao: error: colliding/report.json lists 2 keys in collision with the body (first: key 40 at 1.333 s, LForearm-torso, 0.0040 m): refusing to play"
 variant unchecked 'r["command_stage"]["self_collision"] = "off"; r["command_stage"]["min_distance_m"] = None'
 refuses unchecked "play-on-nao: error: unchecked/report.json: the keys were not checked for self-collision (--self-collision off)"
 variant no_report ''

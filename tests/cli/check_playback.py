@@ -157,12 +157,18 @@ def main():
         # keyframes.py: the same lists, played through a NAOqi stand-in
         calls = []
 
+        # (collision protection on, postures reached, the robot at the first keys, a posted
+        # call done at once: tests/cli/nao_standin.py stands in for the rest of NAOqi)
+        replies = {"getCollisionProtectionEnabled": True, "goToPosture": True, "isRunning": False,
+                   "getAngles": [k[0][0] for k in doc["controlPoints"]]}
+
         class Proxy:
             def __init__(self, module, ip, port):
                 self.module = module
+                self.post = self
 
             def __getattr__(self, method):
-                return lambda *a: calls.append((self.module, method, a))
+                return lambda *a: calls.append((self.module, method, a)) or replies.get(method)
 
         fake = types.ModuleType("naoqi")
         fake.ALProxy = Proxy

@@ -193,7 +193,7 @@ def main():
     return play(robot)
 
 
-if __name__ == "__main__":
+if __name__ == "__main__" and "GeneratedClass" not in globals():  # not in a Choregraphe box
     sys.exit(main())
 )PY";
 

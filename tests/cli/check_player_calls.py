@@ -1,7 +1,7 @@
 """Checks the calls nao_standin.py recorded against the sequence play-on-nao (or keyframes.py)
 documents, reading the result's files on its own:
 
-    check_player_calls.py LOG RESULT MODE API [--keyframes] [--ip IP] [--port PORT]
+    check_player_calls.py LOG RESULT MODE API [--keyframes [--box]] [--ip IP] [--port PORT]
                           [--stiffness S] [--chunks N] [--min-chunks N]
 
 MODE: ok, enabled (protection off, then enabled), stuck (protection cannot be enabled: rest),
@@ -36,6 +36,7 @@ def main():
     p.add_argument("mode", choices=["ok", "enabled", "stuck", "pose", "nothing", "interrupted", "failed"])
     p.add_argument("api", choices=["naoqi", "qi"])
     p.add_argument("--keyframes", action="store_true")
+    p.add_argument("--box", action="store_true", help="keyframes.py in a Choregraphe box: ALProxy(module)")
     p.add_argument("--ip", default="10.0.0.7")
     p.add_argument("--port", type=int, default=9600)
     p.add_argument("--stiffness", type=float, default=1.0)
@@ -54,7 +55,9 @@ def main():
         back = [k[0][0] for k in kf["controlPoints"]]
     else:
         back = cmd["postureAngles"]
-    if a.api == "naoqi":
+    if a.box:
+        head = [("ALProxy", ["ALMotion"]), ("ALProxy", ["ALRobotPosture"])]
+    elif a.api == "naoqi":
         head = [("ALProxy", ["ALMotion", a.ip, a.port]), ("ALProxy", ["ALRobotPosture", a.ip, a.port])]
     else:
         head = [("connect", ["tcp://%s:%d" % (a.ip, a.port)])]

@@ -119,10 +119,10 @@ class _Post(object):
 
 
 class ALProxy(object):
-    """naoqi.ALProxy(module, ip, port): every method logged; .post.METHOD returns a task id."""
+    """naoqi.ALProxy(module[, ip, port]): every method logged; .post.METHOD returns a task id."""
 
-    def __init__(self, module, ip, port):
-        log("ALProxy", module, ip, port)
+    def __init__(self, module, ip=None, port=None):
+        log("ALProxy", module, *([] if ip is None else [ip, port]))  # a Choregraphe box gives none
         self._module = module
         self.post = _Post(module)
 

@@ -6,20 +6,22 @@ tokens are walked. Three kinds of finding, each printed as FILE:LINE: WHAT:
 1. syntax Python 2.7's grammar lacks (it would not compile there): f-strings, annotations,
    keyword-only and positional-only parameters, nonlocal, yield from, async and await, the
    walrus, match, except*, raise ... from, the @ operator, starred assignment targets and
-   starred items in displays, more than one * or ** in a call (or * after **, or a positional
-   argument after *), ** in dict displays, decorators other than a dotted name or its call,
-   parenthesised context managers, ... outside a subscript, the rb'' prefix, underscores in
-   numbers, non-ASCII identifiers, __future__ features 2.7 does not know;
+   starred items in displays, more than one * or ** in a call (or * after **, a positional
+   argument after *, a comma after the last *x or **x), ** in dict displays, return with a
+   value in a generator, decorators other than a dotted name or its call, parenthesised
+   context managers, ... outside a subscript, the rb'' prefix, underscores in numbers,
+   non-ASCII identifiers, __future__ features 2.7 does not know;
 2. code that compiles under both but means something else in 2.7: print and / without their
    __future__ import, unicode_literals (naoqi wants native strings), exec (a statement
    there), input() (evaluates its text there), super() without arguments, a class without a
    base (old-style there), isinstance(..., str) or (..., int) (json gives unicode, and long
-   for large numbers), `except OSError` without IOError (2.7's open raises IOError), non-ASCII
-   bytes without a coding line, and non-ASCII string literals (bytes in 2.7, which break when
-   joined to json's unicode);
+   for large numbers), bytes(x) (str(x) there), round(x) (a float there), `except OSError`
+   without IOError (2.7's open raises IOError), non-ASCII bytes without a coding line, and
+   non-ASCII string literals (bytes in 2.7, which break when joined to json's unicode);
 3. what the standard library of 2.7 lacks, among the modules these scripts use: the builtins
    and exceptions added in Python 3, print(flush=...), open(encoding=...) (io.open has it),
-   max/min(default=...), and module functions such as math.isfinite and time.monotonic.
+   max/min(default=...), makedirs(exist_ok=...), sys.stdout.buffer, and module functions
+   such as math.isfinite and time.monotonic.
 
 Exit status 0 when no file has a finding, 1 otherwise, 2 when a file cannot be parsed.
 """
@@ -60,6 +62,16 @@ NEW_KEYWORDS = {"print": {"flush"}, "open": {"encoding", "errors", "newline", "c
 PREFIX_27 = re.compile(r"^(|[uU]|[bB]|[rR]|[uU][rR]|[bB][rR])$")
 
 
+def own_nodes(func):
+    """The nodes of a function's body, without those of the functions and classes in it."""
+    todo = list(func.body)
+    while todo:
+        node = todo.pop()
+        yield node
+        if not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Lambda)):
+            todo.extend(ast.iter_child_nodes(node))
+
+
 class Checker(ast.NodeVisitor):
     def __init__(self, path, source, tree):
         self.path, self.source, self.findings = path, source, []
@@ -96,6 +108,11 @@ class Checker(ast.NodeVisitor):
 
     def visit_FunctionDef(self, node):
         self.check_arguments(node, node.args)
+        own = list(own_nodes(node))
+        if any(isinstance(n, (ast.Yield, ast.YieldFrom)) for n in own):
+            for n in own:
+                if isinstance(n, ast.Return) and n.value is not None:
+                    self.flag(n, "return with a value in a generator")
         if node.returns is not None:
             self.flag(node, "return annotation of %s" % node.name)
         for d in node.decorator_list:
@@ -208,6 +225,13 @@ class Checker(ast.NodeVisitor):
             for k in node.keywords:
                 if k.arg in NEW_KEYWORDS[name]:
                     self.flag(node, "%s(%s=...) (Python 3 only)" % (name, k.arg))
+        if name == "bytes" and node.args:
+            self.flag(node, "bytes(x) (str(x) in 2.7)")
+        if name == "round" and len(node.args) == 1:
+            self.flag(node, "round(x) (a float in 2.7: use int(round(x)))")
+        if isinstance(node.func, ast.Attribute) and node.func.attr == "makedirs" and \
+                any(k.arg == "exist_ok" for k in node.keywords):
+            self.flag(node, "makedirs(exist_ok=...) (Python 3 only)")
         if name == "super" and not node.args:
             self.flag(node, "super() without arguments")
         if name == "input":
@@ -291,6 +315,9 @@ class Checker(ast.NodeVisitor):
             self.flag(node, "%s (not in Python 2.7)" % node.id)
 
     def visit_Attribute(self, node):
+        if node.attr == "buffer" and isinstance(node.value, ast.Attribute) and \
+                node.value.attr in ("stdin", "stdout", "stderr"):
+            self.flag(node, "%s.buffer (Python 3 only)" % node.value.attr)
         if isinstance(node.value, ast.Name) and node.attr in NEW_ATTRIBUTES.get(node.value.id, ()):
             self.flag(node, "%s.%s (not in Python 2.7)" % (node.value.id, node.attr))
         if not node.attr.isascii():
@@ -305,12 +332,39 @@ class Checker(ast.NodeVisitor):
         super(Checker, self).generic_visit(node)
 
 
+def trailing_star_commas(tokens):
+    """Lines where a parenthesised list ends with *x, or **x, (2.7's grammar has no comma there)."""
+    frames = []  # per open bracket: [kind, first tokens of its items, expecting an item]
+    prev = None
+    lines = []
+    for tok in tokens:
+        if tok.type in (tokenize.NL, tokenize.NEWLINE, tokenize.COMMENT, tokenize.INDENT,
+                        tokenize.DEDENT, tokenize.ENCODING):
+            continue
+        if frames and frames[-1][2]:
+            frames[-1][1].append(tok.string)
+            frames[-1][2] = False
+        if tok.type == tokenize.OP and tok.string in "([{":
+            frames.append([tok.string, [], True])
+        elif tok.type == tokenize.OP and tok.string == "," and frames:
+            frames[-1][2] = True
+        elif tok.type == tokenize.OP and tok.string in ")]}" and frames:
+            kind, items, _ = frames.pop()
+            if kind == "(" and prev == "," and len(items) >= 2 and items[-2] in ("*", "**"):
+                lines.append(tok.start[0])
+        prev = tok.string
+    return lines
+
+
 def check_tokens(path, raw, findings):
     lines = raw.split(b"\n")
     if any(b > 127 for b in raw) and not any(
             re.match(rb"^[ \t\f]*#.*?coding[:=][ \t]*([-\w.]+)", ln) for ln in lines[:2]):
         findings.append((1, "non-ASCII bytes without a coding line in the first two lines"))
-    for tok in tokenize.tokenize(io.BytesIO(raw).readline):
+    tokens = list(tokenize.tokenize(io.BytesIO(raw).readline))
+    for line in trailing_star_commas(tokens):
+        findings.append((line, "a comma after *args or **kwargs"))
+    for tok in tokens:
         if tok.type == tokenize.STRING:
             prefix = re.match(r"^[A-Za-z]*", tok.string).group(0)
             if not PREFIX_27.match(prefix):

@@ -63,6 +63,15 @@ import math; math.isfinite(1.0)                   # math.isfinite
 kwonly(*[1], *[2])                                # more than one * in a call
 kwonly(**{}, b=1)                                 # a keyword argument after **kwargs
 text = "caf\u00e9"                                # non-ASCII string literal
+def gen2():
+    yield 1
+    return 2                                      # return with a value in a generator
+kwonly(1, *[2],)                                  # a comma after *args
+kwonly(1, **{"b": 2},)                            # a comma after **kwargs
+count = bytes(3)                                  # bytes(x)
+whole = round(2.5)                                # round(x)
+import os; os.makedirs("d", exist_ok=True)        # makedirs(exist_ok=...)
+import sys; sys.stdout.buffer.write(b"")          # stdout.buffer
 PY
 run "$PY" "$CHECK" constructs.py
 expect_status 1
@@ -72,7 +81,8 @@ for what in "old-style" "keyword-only parameter b" "positional-only parameters" 
     "print without from __future__ import print_function" "underscore in the number" "string prefix rb" \
     "nonlocal" "raise ... from" "exec (not in Python 2.7)" "isinstance(..., str)" "except OSError without IOError" \
     "open(encoding=...)" "max(default=...)" "math.isfinite" "more than one * in a call" \
-    "a keyword argument after **kwargs" "non-ASCII string literal"; do
+    "a keyword argument after **kwargs" "non-ASCII string literal" "return with a value in a generator" \
+    "a comma after *args or **kwargs" "bytes(x)" "round(x)" "makedirs(exist_ok=...)" "stdout.buffer"; do
   expect_stdout "$what"
 done
 # each commented line has a finding on that line

@@ -215,11 +215,6 @@ class Checker(ast.NodeVisitor):
             star, dbl = node.args[starred[0]], node.keywords[double[0]].value
             if (star.lineno, star.col_offset) > (dbl.lineno, dbl.col_offset):
                 self.flag(node, "*args after **kwargs")
-        if starred and node.keywords:
-            star = node.args[starred[0]]
-            for k in node.keywords:
-                if k.arg is not None and (k.value.lineno, k.value.col_offset) < (star.lineno, star.col_offset):
-                    self.flag(node, "*args after a keyword argument")
         name = node.func.id if isinstance(node.func, ast.Name) else None
         if name in NEW_KEYWORDS:
             for k in node.keywords:

@@ -91,3 +91,33 @@ found=$(sed -n 's/^constructs.py:\([0-9]*\):.*/\1/p' stdout | sort -un | tr '\n'
 for l in $lines; do
   case " $found " in *" $l "*) pass ;; *) fail "line $l of constructs.py has no finding: $(sed -n "${l}p" constructs.py)" ;; esac
 done
+
+# what both accept passes (each line also compiles under Python 2.7.18)
+cat > allowed.py <<'PY'
+from __future__ import print_function, division
+import io
+def f(*args, **kw): return args
+f(1, *[2], **{})
+f(*[1], key=1)
+f(key=1, *[2])
+x = [i for i in range(3)]
+d = {k: 1 for k in "ab"}
+with io.open("allowed.py") as a, io.open("allowed.py") as b: pass
+y = x[...]
+print("a", end="")
+z = 1 / 2
+class A(object):
+    @staticmethod
+    def g(): pass
+try: pass
+except (IOError, OSError) as e: pass
+lam = lambda *a, **k: a
+u = u"text" + "text"
+b = b"bytes" + br"raw"
+o = 0o17 + 0b1 + 0x1f
+def gen():
+    yield 1
+    return
+PY
+run "$PY" "$CHECK" allowed.py
+expect_status 0

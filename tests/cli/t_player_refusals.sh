@@ -58,6 +58,9 @@ refuses foreign/commands.json "play-on-nao: error: foreign is not a result of ob
 variant unlisted ''
 sed -i 's/"commands.json",//' unlisted/obc-manifest.json
 refuses unlisted "play-on-nao: error: unlisted/obc-manifest.json does not list commands.json: obc did not write it"
+run "$OBC" fit "$DATA/wave.csv" -o commands_only -q --outputs commands
+expect_status 0
+refuses commands_only "play-on-nao: error: commands_only has no report.json, which says whether keys collide: fit with report among --outputs"
 variant not_obc ''
 echo '{"files": ["commands.json", "report.json"]}' > not_obc/obc-manifest.json
 refuses not_obc "play-on-nao: error: not_obc/obc-manifest.json is not obc's manifest: not a result of obc"

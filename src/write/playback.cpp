@@ -35,168 +35,6 @@ void checkFinite(double v, const char* what) {
     if (!std::isfinite(v)) nonFiniteResult(what, v);
 }
 
-// keyframes.py's steps after its lists: Python 2.7 and 3 alike, and no __future__ import (a
-// Choregraphe box's script may not begin with the file): no print, no division.
-constexpr const char* kKeyframesPlayer = R"PY(
-
-ARM_CHAINS = ["LArm", "RArm"]
-DEG = 0.017453292519943295
-IN_DEG = 57.29577951308232
-STEP_S = 0.02
-
-
-def say(msg):
-    sys.stdout.write("keyframes.py: " + msg + "\n")
-    sys.stdout.flush()
-
-
-class Naoqi(object):
-    """ALMotion and ALRobotPosture as ALProxy gives them (naoqi SDK, Choregraphe)."""
-
-    def __init__(self, motion, posture):
-        self.motion, self.posture = motion, posture
-
-    def start(self):
-        return self.motion.post.angleInterpolationBezier(names, times, keys)
-
-    def running(self, task):
-        return self.motion.isRunning(task)
-
-    def stop(self, task):
-        self.motion.stop(task)
-
-
-class Qi(Naoqi):
-    """The same as a qi.Session's services: the call with _async=True gives a future."""
-
-    def start(self):
-        return self.motion.angleInterpolationBezier(names, times, keys, _async=True)
-
-    def running(self, task):
-        if not task.isFinished():
-            return True
-        if task.hasError():
-            raise RuntimeError(task.error())
-        return False
-
-    def stop(self, task):
-        task.cancel()
-
-
-def first_pose():
-    """The arms' angles at the first keys: obc's keys start at the posture."""
-    return [float(k[0][0]) for k in keys]
-
-
-def pose_error(robot):
-    measured = robot.motion.getAngles(names, True)
-    for name, got, want in zip(names, measured, first_pose()):
-        if abs(got - want) > 3.0 * DEG:
-            return ("%s is at %.1f deg, the keys start at %.1f deg (more than 3 deg off): refusing "
-                    "to play" % (name, got * IN_DEG, want * IN_DEG))
-    return None
-
-
-def prepare(robot):
-    """Wake up, collision protection, stiffness, posture: None, or why not to play."""
-    robot.motion.wakeUp()
-    if not robot.motion.getCollisionProtectionEnabled("Arms"):
-        say('collision protection of "Arms" is off: enabling it')
-        robot.motion.setCollisionProtectionEnabled("Arms", True)
-        if not robot.motion.getCollisionProtectionEnabled("Arms"):
-            return 'collision protection of "Arms" cannot be enabled: refusing to play'
-    robot.motion.setStiffnesses(ARM_CHAINS, 1.0)
-    if POSTURE is None:
-        return pose_error(robot)
-    if not robot.posture.goToPosture(POSTURE, 0.5):
-        return "goToPosture(%s) failed: refusing to play" % POSTURE
-    return None
-
-
-def quiet():
-    try:  # outside the main thread (a Choregraphe box) there are no handlers to change
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
-    except ValueError:
-        pass
-
-
-def attempt(what, call):
-    try:
-        call()
-    except Exception as e:
-        say("%s failed: %s" % (what, e))
-
-
-def stop_and_rest(robot, task):
-    """Stops the arms at once, then slowly back to the first keys' pose, and rest."""
-    quiet()
-    attempt("killTasksUsingResources", lambda: robot.motion.killTasksUsingResources(names))
-    if task is not None:
-        attempt("stopping the task", lambda: robot.stop(task))
-    attempt("the return", lambda: robot.motion.angleInterpolationWithSpeed(names, first_pose(), 0.1))
-    attempt("rest", robot.motion.rest)
-
-
-def play(robot, stop_asked=None):
-    """The steps; stop_asked() true stops as Ctrl-C does. 0 played, 1 refused or failed, 130
-    stopped."""
-    if POSTURE is None:
-        why = pose_error(robot)
-        if why:
-            say("error: " + why)
-            return 1
-    task = None
-    try:
-        why = prepare(robot)
-        if why:
-            say("error: " + why)
-            attempt("rest", robot.motion.rest)
-            return 1
-        task = robot.start()
-        while robot.running(task):
-            if stop_asked is not None and stop_asked():
-                raise KeyboardInterrupt
-            time.sleep(STEP_S)
-    except KeyboardInterrupt:
-        stop_and_rest(robot, task)
-        say("stopped: the arms went back slowly, then rest")
-        return 130
-    except Exception as e:
-        stop_and_rest(robot, task)
-        say("error: NAOqi: %s: stopped, back, rest" % e)
-        return 1
-    quiet()
-    if POSTURE is not None:
-        attempt("goToPosture", lambda: robot.posture.goToPosture(POSTURE, 0.5))
-    attempt("rest", robot.motion.rest)
-    return 0
-
-
-def on_signal(signum, frame):
-    raise KeyboardInterrupt
-
-
-def main():
-    ip = sys.argv[1] if len(sys.argv) > 1 else "nao.local"
-    port = int(sys.argv[2]) if len(sys.argv) > 2 else 9559
-    signal.signal(signal.SIGINT, on_signal)
-    signal.signal(signal.SIGTERM, on_signal)
-    try:
-        from naoqi import ALProxy
-        robot = Naoqi(ALProxy("ALMotion", ip, port), ALProxy("ALRobotPosture", ip, port))
-    except ImportError:
-        import qi
-        session = qi.Session()
-        session.connect("tcp://%s:%d" % (ip, port))
-        robot = Qi(session.service("ALMotion"), session.service("ALRobotPosture"))
-    return play(robot)
-
-
-if __name__ == "__main__" and "GeneratedClass" not in globals():  # not in a Choregraphe box
-    sys.exit(main())
-)PY";
-
 }  // namespace
 
 void appendFloatText(std::string& out, double v) {
@@ -435,6 +273,172 @@ void PlaybackWriter::writeKeyframesJson(OutputFile& out) {
     appendJsonNumber(out.buf(), opt_.keyframe_tolerance_deg);
     out.buf() += "}\n";
 }
+
+namespace {
+
+// keyframes.py's steps after its lists: Python 2.7 and 3 alike, and no __future__ import (a
+// Choregraphe box's script may not begin with the file): no print, no division.
+constexpr const char* kKeyframesPlayer = R"PY(
+
+ARM_CHAINS = ["LArm", "RArm"]
+DEG = 0.017453292519943295
+IN_DEG = 57.29577951308232
+STEP_S = 0.02
+
+
+def say(msg):
+    sys.stdout.write("keyframes.py: " + msg + "\n")
+    sys.stdout.flush()
+
+
+class Naoqi(object):
+    """ALMotion and ALRobotPosture as ALProxy gives them (naoqi SDK, Choregraphe)."""
+
+    def __init__(self, motion, posture):
+        self.motion, self.posture = motion, posture
+
+    def start(self):
+        return self.motion.post.angleInterpolationBezier(names, times, keys)
+
+    def running(self, task):
+        return self.motion.isRunning(task)
+
+    def stop(self, task):
+        self.motion.stop(task)
+
+
+class Qi(Naoqi):
+    """The same as a qi.Session's services: the call with _async=True gives a future."""
+
+    def start(self):
+        return self.motion.angleInterpolationBezier(names, times, keys, _async=True)
+
+    def running(self, task):
+        if not task.isFinished():
+            return True
+        if task.hasError():
+            raise RuntimeError(task.error())
+        return False
+
+    def stop(self, task):
+        task.cancel()
+
+
+def first_pose():
+    """The arms' angles at the first keys: obc's keys start at the posture."""
+    return [float(k[0][0]) for k in keys]
+
+
+def pose_error(robot):
+    measured = robot.motion.getAngles(names, True)
+    for name, got, want in zip(names, measured, first_pose()):
+        if abs(got - want) > 3.0 * DEG:
+            return ("%s is at %.1f deg, the keys start at %.1f deg (more than 3 deg off): refusing "
+                    "to play" % (name, got * IN_DEG, want * IN_DEG))
+    return None
+
+
+def prepare(robot):
+    """Wake up, collision protection, stiffness, posture: None, or why not to play."""
+    robot.motion.wakeUp()
+    if not robot.motion.getCollisionProtectionEnabled("Arms"):
+        say('collision protection of "Arms" is off: enabling it')
+        robot.motion.setCollisionProtectionEnabled("Arms", True)
+        if not robot.motion.getCollisionProtectionEnabled("Arms"):
+            return 'collision protection of "Arms" cannot be enabled: refusing to play'
+    robot.motion.setStiffnesses(ARM_CHAINS, 1.0)
+    if POSTURE is None:
+        return pose_error(robot)
+    if not robot.posture.goToPosture(POSTURE, 0.5):
+        return "goToPosture(%s) failed: refusing to play" % POSTURE
+    return None
+
+
+def quiet():
+    try:  # outside the main thread (a Choregraphe box) there are no handlers to change
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    except ValueError:
+        pass
+
+
+def attempt(what, call):
+    try:
+        call()
+    except Exception as e:
+        say("%s failed: %s" % (what, e))
+
+
+def stop_and_rest(robot, task):
+    """Stops the arms at once, then slowly back to the first keys' pose, and rest."""
+    quiet()
+    attempt("killTasksUsingResources", lambda: robot.motion.killTasksUsingResources(names))
+    if task is not None:
+        attempt("stopping the task", lambda: robot.stop(task))
+    attempt("the return", lambda: robot.motion.angleInterpolationWithSpeed(names, first_pose(), 0.1))
+    attempt("rest", robot.motion.rest)
+
+
+def play(robot, stop_asked=None):
+    """The steps; stop_asked() true stops as Ctrl-C does. 0 played, 1 refused or failed, 130
+    stopped."""
+    if POSTURE is None:
+        why = pose_error(robot)
+        if why:
+            say("error: " + why)
+            return 1
+    task = None
+    try:
+        why = prepare(robot)
+        if why:
+            say("error: " + why)
+            attempt("rest", robot.motion.rest)
+            return 1
+        task = robot.start()
+        while robot.running(task):
+            if stop_asked is not None and stop_asked():
+                raise KeyboardInterrupt
+            time.sleep(STEP_S)
+    except KeyboardInterrupt:
+        stop_and_rest(robot, task)
+        say("stopped: the arms went back slowly, then rest")
+        return 130
+    except Exception as e:
+        stop_and_rest(robot, task)
+        say("error: NAOqi: %s: stopped, back, rest" % e)
+        return 1
+    quiet()
+    if POSTURE is not None:
+        attempt("goToPosture", lambda: robot.posture.goToPosture(POSTURE, 0.5))
+    attempt("rest", robot.motion.rest)
+    return 0
+
+
+def on_signal(signum, frame):
+    raise KeyboardInterrupt
+
+
+def main():
+    ip = sys.argv[1] if len(sys.argv) > 1 else "nao.local"
+    port = int(sys.argv[2]) if len(sys.argv) > 2 else 9559
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    try:
+        from naoqi import ALProxy
+        robot = Naoqi(ALProxy("ALMotion", ip, port), ALProxy("ALRobotPosture", ip, port))
+    except ImportError:
+        import qi
+        session = qi.Session()
+        session.connect("tcp://%s:%d" % (ip, port))
+        robot = Qi(session.service("ALMotion"), session.service("ALRobotPosture"))
+    return play(robot)
+
+
+if __name__ == "__main__" and "GeneratedClass" not in globals():  # not in a Choregraphe box
+    sys.exit(main())
+)PY";
+
+}  // namespace
 
 void PlaybackWriter::writeKeyframesPython(OutputFile& out) {
     const bool named = !opt_.posture.empty();

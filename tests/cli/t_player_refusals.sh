@@ -87,9 +87,14 @@ refuses far "play-on-nao: error: far/commands.json: LShoulderPitch is 3.0000 rad
 variant fast 'c["angleLists"][0][33] = c["angleLists"][0][32] + 1.0'
 refuses fast "play-on-nao: error: fast/commands.json: LShoulderPitch moves at 30.000 rad/s from 1.100 s to 1.133 s, over its speed limit 6.14 rad/s (report.json's speed limits)"
 # within the speed limit, but 3 rad/s gained in one step: 90 rad/s^2
-variant jerk 'c["angleLists"][0][33] += 0.1'
-refuses jerk "play-on-nao: error: jerk/commands.json: LShoulderPitch's speed changes at 9"
-expect_stdout "rad/s^2 at 1.100 s, over the acceleration limit 40 rad/s^2"
+# (at the key where the arm is most at rest, so that the speed stays within its limit)
+variant jerk '
+a = c["angleLists"][0]
+k = min(range(40, len(a) - 40), key=lambda i: abs(a[i] - a[i - 1]) + abs(a[i + 1] - a[i]))
+a[k] += 0.1'
+refuses jerk "play-on-nao: error: jerk/commands.json: LShoulderPitch's speed changes at"
+expect_stdout "rad/s^2 at"
+expect_stdout "over the acceleration limit 40 rad/s^2"
 # a result made with a lower acceleration limit is checked against it
 variant slow_accel 'r["command_stage"]["accel_limit_rad_s2"] = 5'
 refuses slow_accel "over the acceleration limit 5 rad/s^2"

@@ -37,6 +37,13 @@ FrameDefect checkArmGeometry(const Frame& frame);
 /// Undefined angles at singular poses are taken from `state` (0 for the first frame).
 JointVector armAngles(const Frame& frame, IkState& state, IkFlags* flags = nullptr);
 
+/// ShoulderPitch across +-180 degrees (an arm raised behind the back past horizontal, where
+/// atan2 wraps): the representative of `q_rad` (the same pose, whole turns apart) within the
+/// limits [min_rad, max_rad] when there is one; else the one within half a turn of the previous
+/// frame's pitch clipped to the limits, so that the clipped target keeps the limit on the
+/// arm's side instead of flipping to the other one, and the angle never drifts by turns.
+double shoulderPitchNear(double q_rad, double previous_rad, double min_rad, double max_rad);
+
 /// The forward chain of docs/method.md §5.1: arm points for the given angles [rad], with the body
 /// turned by `heading` [rad] about the vertical and shoulders at `shoulder_width` [m]. Used to
 /// make test and reference skeletons, and the exact inverse of armAngles().

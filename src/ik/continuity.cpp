@@ -1,6 +1,8 @@
 // The continuity stage of the IK (see include/obc/continuity.hpp).
 #include "obc/continuity.hpp"
 
+#include "obc/ik.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,6 +73,11 @@ JointVector IkContinuity::step(const JointVector& raw, ContinuityCounts& counts)
         const double e2 = last_(k + 3) + wrapDiff(std::atan2(hy, g.x()), last_(k + 3));
         double q[4] = {p2, r2, y2, e2};
         const auto& lim = naoArmLimits();
+        // ShoulderPitch stays continuous past the limits (an arm raised behind the back past
+        // horizontal): within half a turn of the previous frame's pitch clipped to the limits,
+        // so that the clipped target keeps the limit on the arm's side (shoulderPitchNear).
+        const JointLimit& lp = lim[static_cast<std::size_t>(k)];
+        q[0] = shoulderPitchNear(q[0], last_(k), lp.min_rad, lp.max_rad);
         for (int i = 0; i < 4; ++i) {
             // Nearest the previous frame, unless the angle is outside the limits: then the
             // representative nearest the limits, with a hysteresis against chatter where the
@@ -78,7 +85,7 @@ JointVector IkContinuity::step(const JointVector& raw, ContinuityCounts& counts)
             const JointLimit& l = lim[static_cast<std::size_t>(k + i)];
             const auto outside = [&](double a) { return std::max({l.min_rad - a, a - l.max_rad, 0.0}); };
             for (double turn : {-2.0 * M_PI, 2.0 * M_PI})
-                if (outside(q[i] + turn) + kRepresentativeHysteresisRad < outside(q[i])) q[i] += turn;
+                if (i > 0 && outside(q[i] + turn) + kRepresentativeHysteresisRad < outside(q[i])) q[i] += turn;
             out(k + i) = q[i];
             if (std::abs(q[i] - raw(k + i)) > M_PI) ++counts.unwrapped;
         }

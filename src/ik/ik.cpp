@@ -2,6 +2,7 @@
 // shoulder line, then peel off pitch, roll, yaw and elbow roll one rotation at a time.
 #include "obc/ik.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace obc {
@@ -229,6 +230,14 @@ JointVector mirrorAngles(const JointVector& q) {
         m(to + 3) = -q(from + 3);
     }
     return m;
+}
+
+double shoulderPitchNear(double q_rad, double previous_rad, double min_rad, double max_rad) {
+    const double turn = 2.0 * M_PI;
+    const double wrapped = std::remainder(q_rad, turn);  // [-pi, pi]
+    if (wrapped >= min_rad && wrapped <= max_rad) return wrapped;
+    const double reference = std::clamp(previous_rad, min_rad, max_rad);
+    return reference + std::remainder(wrapped - reference, turn);
 }
 
 }  // namespace obc

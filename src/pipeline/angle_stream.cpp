@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "obc/error.hpp"
+#include "obc/limits.hpp"
 #include "obc/numbers.hpp"
 
 namespace obc {
@@ -116,6 +117,11 @@ bool AngleStream::readOne() {
         if (d == FrameDefect::none) {
             IkFlags flags;
             s.human = armAngles(frame_, ik_, &flags);
+            if (have_valid_)
+                for (const int j : {0, 4}) {  // the ShoulderPitches, continuous past +-180 degrees
+                    const JointLimit& l = naoArmLimits()[static_cast<std::size_t>(j)];
+                    s.human(j) = shoulderPitchNear(s.human(j), last_valid_.human(j), l.min_rad, l.max_rad);
+                }
             stats_.singular_yaw += flags.singular_yaw;
             stats_.singular_pitch += flags.singular_pitch;
             stats_.turned_away += flags.turned_away;

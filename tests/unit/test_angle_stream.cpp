@@ -4,6 +4,7 @@
 
 #include "obc/angle_stream.hpp"
 #include "obc/error.hpp"
+#include "obc/ik.hpp"
 
 using namespace obc;
 
@@ -176,4 +177,34 @@ TEST_CASE("a frame more than 1e9 s after the first is an error naming its line",
         CHECK(e.info().file == "test");
         CHECK(e.info().bound == "must be at most 1e+09 s after the first frame (at 5 s)");
     }
+}
+
+TEST_CASE("ShoulderPitch is continuous across +-180 degrees: an arm swung behind the back", "[stream]") {
+    // ShoulderPitch from 150 to 210 degrees and back, 30 Hz: past horizontal behind the back,
+    // where the IK's atan2 wraps to -180
+    ListReader r;
+    for (int i = 0; i <= 120; ++i) {
+        const double a = (180.0 + 30.0 * std::sin(2.0 * M_PI * i / 60.0)) * M_PI / 180.0;
+        r.frames.push_back(frameAt(i / 30.0, a, i + 2));
+    }
+    const auto out = drain(r);
+    REQUIRE(out.size() == 121);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double want = (180.0 + 30.0 * std::sin(2.0 * M_PI * static_cast<double>(i) / 60.0)) * M_PI / 180.0;
+        for (const int j : {0, 4}) {
+            INFO("frame " << i << " joint " << j);
+            // the same angle up to whole turns (the first frame, at 180 exactly, picks a side) ...
+            const double turns = (out[i].human(j) - want) / (2.0 * M_PI);
+            CHECK(std::abs(turns - std::round(turns)) < 1e-9);
+            // ... and continuous: no step of a turn, no flip from one limit's side to the other
+            if (i > 0) CHECK(std::abs(out[i].human(j) - out[i - 1].human(j)) < 0.1);
+        }
+    }
+    // within the limits, the representative there; outside, the one within half a turn of the
+    // previous pitch clipped to the limits: no drift by whole turns
+    CHECK(shoulderPitchNear(-3.0, 2.0, -2.0857, 2.0857) == Approx(2.0 * M_PI - 3.0));
+    CHECK(shoulderPitchNear(-3.0, -2.0, -2.0857, 2.0857) == Approx(-3.0));
+    CHECK(shoulderPitchNear(-3.0, 9.0, -2.0857, 2.0857) == Approx(2.0 * M_PI - 3.0));
+    CHECK(shoulderPitchNear(1.7, -1.7, -2.0857, 2.0857) == Approx(1.7));  // reachable: as it is
+    CHECK(shoulderPitchNear(1.7 + 2.0 * M_PI, 0.0, -2.0857, 2.0857) == Approx(1.7));
 }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -10,7 +11,11 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "obc/ik.hpp"
 #include "obc/job.hpp"
+#include "obc/joints.hpp"
 #include "obc/output.hpp"
 
 using obc::parseSynthSeed;
@@ -170,4 +175,54 @@ TEST_CASE("job: result folders are distinct for any names (seeded)", "[job]") {
             }
         }
     }
+}
+
+TEST_CASE("job: an arm swung behind the back past horizontal keeps its ShoulderPitch keys on its side",
+          "[job]") {
+    // both arms' ShoulderPitch from 150 degrees (hanging back) to 210 and back twice a second for
+    // 6 s (the IK's atan2 wraps at 180), through the forward chain into a skeleton CSV
+    const std::string dir = "/tmp/obc-test-job-behind-" + std::to_string(::getpid());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::ofstream csv(dir + "/behind.csv");
+    const obc::Joint arm[6] = {obc::Joint::left_shoulder,  obc::Joint::left_elbow,  obc::Joint::left_hand,
+                               obc::Joint::right_shoulder, obc::Joint::right_elbow, obc::Joint::right_hand};
+    csv << "time";
+    for (obc::Joint j : arm)
+        for (const char* a : {"_x", "_y", "_z"}) csv << ',' << obc::kSkeletonJointNames[static_cast<std::size_t>(j)] << a;
+    csv << '\n';
+    csv.precision(17);
+    for (int i = 0; i <= 180; ++i) {
+        obc::JointVector q;
+        const double pitch = (180.0 - 30.0 * std::cos(2.0 * M_PI * i / 15.0)) * M_PI / 180.0;
+        q << pitch, 0.3, 0.2, -0.5, pitch, -0.3, -0.2, 0.5;
+        const obc::Frame f = obc::skeletonFromAngles(q);
+        csv << i / 30.0;
+        for (obc::Joint j : arm)
+            for (int a = 0; a < 3; ++a) csv << ',' << f.joints[static_cast<std::size_t>(j)](a);
+        csv << '\n';
+    }
+    csv.close();
+    for (const char* preset : {"thesis", "fidelity"}) {
+        INFO(preset);
+        obc::FitJob job;
+        job.options = obc::presetOptions(preset);
+        job.input = dir + "/behind.csv";
+        job.output_dir = dir + "/out-" + preset;
+        obc::runFit(job);
+        const auto json = readAll(job.output_dir + "/commands.json");
+        // the keys of each ShoulderPitch: once past +1.5 rad they never go below -1.5 (or back)
+        const auto c = nlohmann::json::parse(json);
+        for (int j : {0, 4}) {
+            bool above = false, below = false;
+            for (const auto& v : c["angleLists"][j]) {
+                const double x = v.get<double>();
+                above = above || x > 1.5;
+                below = below || x < -1.5;
+            }
+            CHECK(above);
+            CHECK_FALSE(below);
+        }
+    }
+    std::filesystem::remove_all(dir);
 }

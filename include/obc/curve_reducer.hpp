@@ -5,6 +5,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "obc/types.hpp"
@@ -19,7 +20,9 @@ inline constexpr int kMaxKeySpan = 512;
 /// slope_in(b) [rad/s]: in time it is the cubic Hermite of those values and slopes.
 struct CurveKey {
     double time_s = 0.0;
-    long long sample = 0;  ///< index of the command it is (0 = the first command)
+    /// index of the command it is (0 = the first command); -1 for a key added between two
+    /// neighbouring commands (see CurveReducer)
+    long long sample = 0;
     JointVector q = JointVector::Zero();
     JointVector slope_in = JointVector::Zero(), slope_out = JointVector::Zero();
 };
@@ -38,6 +41,9 @@ struct ReducerSettings {
     /// bezier: a key may have different slopes before and after it (a corner), used where no
     /// smooth curve fits; without, every key has one slope.
     bool corners = true;
+    /// bezier with corners: the largest change of slope a corner may make at a key [rad/s]
+    /// (the acceleration limit over one 20 ms cycle of NAOqi); smooth keys make none.
+    double max_step_rad_s = std::numeric_limits<double>::infinity();
     int max_span = kMaxKeySpan;
 };
 
@@ -49,6 +55,7 @@ struct ReducerStats {
     long long segments_over_speed = 0;   ///< segments faster than the limit somewhere
     long long segments_over_limits = 0;  ///< segments leaving the joint limits somewhere
     long long corners = 0;               ///< segments drawn straight because no smooth one fitted
+    long long keys_between = 0;          ///< keys added between neighbouring commands (bezier)
 };
 
 /// The greedy reduction of a stream of commands: from each key, the curve is stretched over as
@@ -56,6 +63,14 @@ struct ReducerStats {
 /// every joint of the set), inside the joint limits and no faster than the speed limit (both
 /// checked on the curve itself, between the commands too); the last command where it still
 /// did becomes the next key. Holds at most max_span + 1 commands.
+///
+/// bezier: each command's slope is its three-point derivative clamped so that the curve
+/// between it and either neighbour is monotone (so inside the limits) and under the speed
+/// limit, and the first and last commands' slopes are 0 (src/write/keyframes.cpp gives the
+/// argument). Where the commands change speed too abruptly for any such slope, the curve
+/// between two neighbouring commands gets one or two keys between them (`sample` -1) whose
+/// speeds ramp like a trapezoid, again monotone and under the speed limit. Corners are
+/// allowed only where they change the slope by at most max_step_rad_s.
 class CurveReducer {
 public:
     using Emit = std::function<void(const CurveKey&)>;
@@ -75,7 +90,13 @@ private:
     bool test(std::size_t b, Mode mode) const;
     void emitSegment(std::size_t b, Mode mode);
     void segmentSlopes(std::size_t b, Mode mode, JointVector& s0, JointVector& s1) const;
-    void easeEndSlope();
+    bool stepsAllowed(std::size_t b, const JointVector& s0, const JointVector& s1) const;
+    void clampSlope(Sample& s, const JointVector& m1, double h1, const JointVector& m2, double h2) const;
+    double countJoint(int j, double ta, double qa, double sa, double tb, double qb, double sb, bool& over_speed,
+                      bool& over_limits) const;
+    void countPiece(double ta, const JointVector& qa, const JointVector& sa, double tb, const JointVector& qb,
+                    const JointVector& sb, bool& over_speed, bool& over_limits);
+    bool emitBetween(const JointVector& s0, const JointVector& s1, bool& over_speed, bool& over_limits);
 
     ReducerSettings set_;
     Emit emit_;

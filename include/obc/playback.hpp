@@ -17,6 +17,9 @@
 
 namespace obc {
 
+/// NAOqi's motion cycle [s]: a key of keyframes.json changes slope by at most the acceleration
+/// limit times this.
+inline constexpr double kNaoqiCycle_s = 0.02;
 /// The keyframe tolerance's bounds [deg].
 inline constexpr double kMinKeyframeToleranceDeg = 0.001;
 inline constexpr double kMaxKeyframeToleranceDeg = 90.0;
@@ -35,6 +38,9 @@ struct PlaybackOptions {
     double keyframe_tolerance_deg = kDefaultKeyframeToleranceDeg;
     bool reduce = false;                          ///< --keyframes given: reduce motion and ros too
     JointVector max_speed_rad_s = JointVector::Zero();  ///< the run's speed limit (finite)
+    /// the run's acceleration limit [rad/s^2]: keyframes.json's keys change slope by at most
+    /// this times NAOqi's 20 ms cycle
+    double accel_limit_rad_s2 = 40.0;
     std::string posture;                          ///< StandInit, Crouch, or empty (keyframes.py)
 };
 

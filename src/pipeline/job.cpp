@@ -295,6 +295,7 @@ void FitWriters::makePlayers(const FitInput& input) {
     // The keys' curves keep to the run's speed limit, or to the NAO's own without one.
     play.max_speed_rad_s = safe_ ? speedLimits(cmd.speed, cmd.speed_fraction) : maxSpeeds(job_.options.speed_limit);
     if (!play.max_speed_rad_s.allFinite()) play.max_speed_rad_s = maxSpeeds(SpeedLimit::noload);
+    play.accel_limit_rad_s2 = cmd.accel_limit_rad_s2;
     if (!safe_) play.posture = "StandInit";
     else if (cmd.posture.name.rfind("current:", 0) != 0) play.posture = cmd.posture.name;
     PlaybackTargets targets;

@@ -25,6 +25,7 @@ ReducerSettings baseSettings(const PlaybackOptions& o, CurveKind kind, bool redu
         s.hi_rad(j) = naoArmLimits()[static_cast<std::size_t>(j)].max_rad;
     }
     s.max_speed_rad_s = o.max_speed_rad_s;
+    s.max_step_rad_s = o.accel_limit_rad_s2 * kNaoqiCycle_s;
     s.joints.fill(true);
     return s;
 }
@@ -183,7 +184,12 @@ void PlaybackWriter::command(double time_s, const JointVector& q) {
             ++motion_dropped_;
         }
     }
-    if (ros_) ros_->add(time_s, q);
+    if (ros_) {
+        // trajectory.yaml starts at rest where the commands start (the posture of the safe
+        // stage), at time 0, and the lead-in follows as commands.json has it
+        if (commands_ == 1 && time_s > 0.0) ros_->add(0.0, q);
+        ros_->add(time_s, q);
+    }
     if (keys_)
         for (auto& J : keys_->joints) J.reducer->add(time_s, q);
 }
@@ -358,6 +364,7 @@ std::string PlaybackWriter::reportJson() const {
             all.segments_over_speed += s.segments_over_speed;
             all.segments_over_limits += s.segments_over_limits;
             all.corners += s.corners;
+            all.keys_between += s.keys_between;
         }
         b += "}, \"keys_total\": ";
         appendNumber(b, total);
@@ -370,6 +377,8 @@ std::string PlaybackWriter::reportJson() const {
         }
         b += "}, \"corners\": ";
         appendNumber(b, all.corners);
+        b += ", \"keys_between_commands\": ";
+        appendNumber(b, all.keys_between);
         all.max_deviation_rad = dev;
         common(all);
         b += "}";
@@ -377,6 +386,8 @@ std::string PlaybackWriter::reportJson() const {
     if (ros_) {
         b += ",\n  \"ros\": {\"file\": \"trajectory.yaml\", \"points\": ";
         appendNumber(b, ros_points_);
+        b += ", \"points_between_commands\": ";
+        appendNumber(b, ros_->stats().keys_between);
         common(ros_->stats());
         b += "}";
     }

@@ -2,14 +2,20 @@
 """Checks the players' files of a result folder against its commands, independently of obc.
 
 Usage: check_playback.py DIR [--tol DEG] [--speed nominal|noload] [--max-key-fraction F]
+                         [--accel RAD_S2]
 
 DIR holds commands.json and any of motion.motion, keyframes.json (with keyframes.py) and
 trajectory.yaml. --tol: the --keyframes tolerance the result was made with (without it the
-files must hold every command). Prints one line per violated rule and exits 1 when there is
-any, else prints a summary line per file.
+files must hold every command). --accel: the run's acceleration limit (report.json's when DIR
+has one, else 40): no key of keyframes.json may change slope by more than it times 20 ms.
+Prints one line per violated rule and exits 1 when there is any, else prints a summary line
+per file.
 
 The Bezier curves of keyframes.json are evaluated here as NAOqi defines them (general
 handles: the time of a handle is solved for, not assumed to be a third of the interval).
+trajectory.yaml's cubic segments are evaluated at 1 ms steps (and at their ends): inside the
+joint limits, no faster than the speed limit; its first point is the first command at rest at
+time 0, its last at rest, and without --tol every command is one of its points.
 """
 import json
 import math
@@ -80,10 +86,57 @@ def hermite(t0, q0, v0, t1, q1, v1, t):
             (-2 * s ** 3 + 3 * s ** 2) * q1 + (s ** 3 - s ** 2) * h * v1)
 
 
+def dhermite(t0, q0, v0, t1, q1, v1, t):
+    h = t1 - t0
+    s = (t - t0) / h
+    return ((6 * s ** 2 - 6 * s) * q0 + (3 * s ** 2 - 4 * s + 1) * h * v0 + (-6 * s ** 2 + 6 * s) * q1 +
+            (3 * s ** 2 - 2 * s) * h * v1) / h
+
+
+def ros_segments(ts, pts, vlim):
+    """trajectory.yaml's segments at 1 ms steps: (outside the limits, over speed, largest
+    speed / limit, largest distance past a limit [rad])."""
+    outside = over = 0
+    ratio = past = 0.0
+    for s in range(len(pts) - 1):
+        a, b = pts[s], pts[s + 1]
+        t0, t1 = ts[s], ts[s + 1]
+        steps = max(1, int(math.ceil((t1 - t0) / 0.001)))
+        bad_lim = bad_speed = False
+        for j in range(8):
+            q0, v0, q1, v1 = a["positions"][j], a["velocities"][j], b["positions"][j], b["velocities"][j]
+            for k in range(steps + 1):
+                t = min(t0 + 0.001 * k, t1)
+                y = hermite(t0, q0, v0, t1, q1, v1, t)
+                dy = abs(dhermite(t0, q0, v0, t1, q1, v1, t))
+                ratio = max(ratio, dy / vlim[j])
+                out = max(LO[j] - y, y - HI[j])
+                past = max(past, out)
+                # ROS times are whole nanoseconds: 1e-6 of the speed limit is their rounding
+                bad_speed = bad_speed or dy > vlim[j] * (1 + 1e-6)
+                bad_lim = bad_lim or out > 1e-9
+        outside += bad_lim
+        over += bad_speed
+    return outside, over, ratio, past
+
+
+def key_steps(keys, limit):
+    """keyframes.json's slope steps at one joint's keys: (keys over the limit, largest step);
+    the first key comes from rest and the last one ends there."""
+    over, worst = 0, 0.0
+    for k in keys:
+        before = k[1][2] / k[1][1] if k[1][1] != 0 else 0.0
+        after = k[2][2] / k[2][1] if k[2][1] != 0 else 0.0
+        step = abs(after - before)
+        worst = max(worst, step)
+        over += step > limit * (1 + 1e-6)
+    return over, worst
+
+
 def main():
     args = sys.argv[1:]
     folder = args[0]
-    tol_deg, speed, max_fraction = None, "nominal", None
+    tol_deg, speed, max_fraction, accel = None, "nominal", None, None
     i = 1
     while i < len(args):
         if args[i] == "--tol":
@@ -92,7 +145,16 @@ def main():
             speed = args[i + 1]
         elif args[i] == "--max-key-fraction":
             max_fraction = float(args[i + 1])
+        elif args[i] == "--accel":
+            accel = float(args[i + 1])
         i += 2
+    if accel is None:
+        accel = 40.0
+        rpath = os.path.join(folder, "report.json")
+        if os.path.exists(rpath):
+            with open(rpath) as f:
+                accel = json.load(f).get("command_stage", {}).get("accel_limit_rad_s2", accel)
+    step_limit = accel * 0.02
     vlim = NOMINAL if speed == "nominal" else NOLOAD
     tol = (tol_deg if tol_deg is not None else 0.0) * DEG
     bad = []
@@ -119,9 +181,16 @@ def main():
         ktol = (ktol if isinstance(ktol, (int, float)) else 0.0) * DEG
         worst = 0.0
         counts = []
+        steps_over, step_worst = 0, 0.0
         for j, name in enumerate(NAMES):
             times, keys = doc["times"][j], doc["controlPoints"][j]
             counts.append(len(keys))
+            o, w = key_steps(keys, step_limit)
+            steps_over += o
+            step_worst = max(step_worst, w)
+            if o:
+                bad.append("keyframes.json: %s: %d keys change slope by more than %.4g rad/s (up to %.4f)"
+                           % (name, o, step_limit, w))
             if len(times) != len(keys) or not keys:
                 bad.append("keyframes.json: %s has %d times and %d keys" % (name, len(times), len(keys)))
                 continue
@@ -177,8 +246,9 @@ def main():
             bad.append("keyframes.py: angleInterpolationBezier(names, times, keys) was not called once with the lists")
         if not calls or calls[-1][1] != "rest":
             bad.append("keyframes.py: does not end with rest()")
-        print("keyframes.json: keys %s for %d commands, largest deviation %.4f deg"
-              % (counts, n, worst / DEG))
+        print("keyframes.json: keys %s for %d commands, largest deviation %.4f deg, "
+              "%d keys changing slope by more than %.4g rad/s, largest step %.4f rad/s"
+              % (counts, n, worst / DEG, steps_over, step_limit, step_worst))
 
     # ---- motion.motion
     mpath = os.path.join(folder, "motion.motion")
@@ -261,8 +331,21 @@ def main():
                 bad.append("trajectory.yaml: a point outside the limits at %.4f s" % ts[-1])
         if any(b <= a for a, b in zip(ts, ts[1:])):
             bad.append("trajectory.yaml: times not strictly increasing")
-        if tol_deg is None and len(pts) != n:
-            bad.append("trajectory.yaml: %d points for %d commands" % (len(pts), n))
+        if not pts or ts[0] != 0 or pts[0]["positions"] != cmd_q[0] or any(pts[0]["velocities"]):
+            bad.append("trajectory.yaml: the first point is not the first command at rest at time 0")
+        if pts and any(pts[-1]["velocities"]):
+            bad.append("trajectory.yaml: the last point is not at rest")
+        if tol_deg is None:
+            at = {round(t * 1e9): p["positions"] for t, p in zip(ts, pts)}
+            missing = [t for t, q in zip(cmd_t, cmd_q) if at.get(round(t * 1e9)) != q]
+            if missing:
+                bad.append("trajectory.yaml: %d commands are not points (the first at %.4f s)"
+                           % (len(missing), missing[0]))
+        outside, over, ratio, past = ros_segments(ts, pts, vlim)
+        if outside:
+            bad.append("trajectory.yaml: %d segments leave the limits (by up to %.6f deg)" % (outside, past / DEG))
+        if over:
+            bad.append("trajectory.yaml: %d segments faster than the speed limit (up to %.6f of it)" % (over, ratio))
         worst, s = 0.0, 0
         for t, q in zip(cmd_t, cmd_q):
             while s + 1 < len(pts) - 1 and t > ts[s + 1] + 5e-10:
@@ -280,7 +363,9 @@ def main():
             if d > tol + 1e-7:
                 bad.append("trajectory.yaml: %.6f deg from the command at %.4f s" % (d / DEG, t))
                 break
-        print("trajectory.yaml: %d points, largest deviation %.4f deg" % (len(pts), worst / DEG))
+        print("trajectory.yaml: %d points, largest deviation %.4f deg, %d segments outside the limits, "
+              "%d over speed at 1 ms steps, largest speed %.6f of the limit"
+              % (len(pts), worst / DEG, outside, over, ratio))
 
     for b in bad[:30]:
         print(b)

@@ -53,7 +53,7 @@ for input in $W minute.csv; do
   check "kf-$name" --tol 1 --max-key-fraction 0.25
   grep -q '"keyframes": {"files": \["keyframes.json", "keyframes.py"\], "keys": {"LShoulderPitch": [0-9]' "kf-$name/report.json" \
     && pass || fail "report.json lacks the keys per joint"
-  grep -qE '^  keyframes.json, keyframes.py: keys LShoulderPitch [0-9]+ .*largest deviation 0\.[0-9]{3} deg$' "kf-$name/report.txt" \
+  grep -qE '^  keyframes.json, keyframes.py: keys LShoulderPitch [0-9]+ .*largest deviation [01]\.[0-9]{3} deg$' "kf-$name/report.txt" \
     && pass || fail "report.txt lacks the keyframes line: $(grep -A3 Playback kf-$name/report.txt)"
 done
 # the reduction leaves the other files alone

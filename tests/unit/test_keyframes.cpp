@@ -121,7 +121,7 @@ TEST_CASE("keyframes: Bezier keys stay within the tolerance at every sample, in 
             const CurveKey& a = keys[k];
             const CurveKey& b = keys[k + 1];
             CHECK(b.time_s > a.time_s);
-            CHECK(a.q(j) == s.q[static_cast<std::size_t>(a.sample)](j));  // keys are commands
+            if (a.sample >= 0) CHECK(a.q(j) == s.q[static_cast<std::size_t>(a.sample)](j));  // keys are commands
             for (int m = 0; m <= 64; ++m) {
                 const double t = a.time_s + (b.time_s - a.time_s) * m / 64.0;
                 const double y = hermite(a.time_s, a.q(j), a.slope_out(j), b.time_s, b.q(j), b.slope_in(j), t);
@@ -153,7 +153,8 @@ TEST_CASE("keyframes: keys shared by all joints (ROS 2, Webots) hold for every j
     }
 }
 
-TEST_CASE("keyframes: without a tolerance every command is a key, with its three-point slope", "[keyframes]") {
+TEST_CASE("keyframes: without a tolerance every command is a key, with its three-point slope where it is safe",
+          "[keyframes]") {
     const Stream s = motion(4, 3.0, 40.0, 0.5);
     const auto keys = reduce(settings(CurveKind::bezier, -1.0, false), s);
     REQUIRE(keys.size() == s.t.size());
@@ -237,4 +238,181 @@ TEST_CASE("keyframes: curveValue is the Hermite of the keys' values and slopes",
     }
     CHECK(curveValue(1.0, 0.3, 5.0, 2.0, -0.4, 7.0, 1.0) == 0.3);
     CHECK(curveValue(1.0, 0.3, 5.0, 2.0, -0.4, 7.0, 2.0) == Approx(-0.4).margin(1e-15));
+}
+
+namespace {
+
+/// Samples one joint's curve at 1 ms steps (and at every key) from the keys, independently of
+/// the reducer: the largest |speed| / V, the farthest past a limit [rad], and the largest
+/// change of slope at a key (the first key comes from rest, the last ends there).
+struct Sampled {
+    double speed_ratio = 0.0, past_limit = -1e9, step = 0.0;
+};
+Sampled sampleCurve(const std::vector<CurveKey>& k, int j, double v, bool from_rest) {
+    const auto& L = naoArmLimits()[static_cast<std::size_t>(j)];
+    Sampled r;
+    for (std::size_t i = 0; i + 1 < k.size(); ++i) {
+        const CurveKey& a = k[i];
+        const CurveKey& b = k[i + 1];
+        const int steps = std::max(1, static_cast<int>(std::ceil((b.time_s - a.time_s) / 0.001)));
+        for (int m = 0; m <= steps; ++m) {
+            const double t = std::min(a.time_s + 0.001 * m, b.time_s);
+            const double y = hermite(a.time_s, a.q(j), a.slope_out(j), b.time_s, b.q(j), b.slope_in(j), t);
+            const double dy = dhermite(a.time_s, a.q(j), a.slope_out(j), b.time_s, b.q(j), b.slope_in(j), t);
+            r.speed_ratio = std::max(r.speed_ratio, std::fabs(dy) / v);
+            r.past_limit = std::max({r.past_limit, y - L.max_rad, L.min_rad - y});
+        }
+    }
+    for (std::size_t i = 0; i < k.size(); ++i) {
+        const double in = i == 0 && from_rest ? 0.0 : k[i].slope_in(j);
+        const double out = i + 1 == k.size() && from_rest ? 0.0 : k[i].slope_out(j);
+        r.step = std::max(r.step, std::fabs(out - in));
+    }
+    return r;
+}
+
+/// One joint (LShoulderPitch, V = 6.14 rad/s) at `rate_hz`: at rest, up at full speed, a
+/// reversal as fast as 40 rad/s^2 allows from one command to the next, down at full speed,
+/// and to rest: the commands keep V and the acceleration limit in the safe stage's discrete
+/// sense (chords), which no cubic through them with their three-point slopes does.
+Stream reversal(double rate_hz) {
+    const double v = maxSpeeds(SpeedLimit::nominal)(0), dt = 1.0 / rate_hz, a = 40.0;
+    Stream s;
+    double q = -1.0, speed = 0.0;
+    std::vector<double> target;
+    for (int k = 0; k < 3; ++k) target.push_back(0.0);
+    for (double w = a * dt; w < v; w += a * dt) target.push_back(w);
+    for (int k = 0; k < 3; ++k) target.push_back(v);
+    for (double w = v - a * dt; w > -v; w -= a * dt) target.push_back(w);
+    for (int k = 0; k < 3; ++k) target.push_back(-v);
+    for (double w = -v + a * dt; w < 0.0; w += a * dt) target.push_back(w);
+    for (int k = 0; k < 3; ++k) target.push_back(0.0);
+    for (std::size_t k = 0; k < target.size(); ++k) {
+        JointVector p = JointVector::Zero();
+        p(3) = -0.5;
+        p(7) = 0.5;
+        p(0) = q;
+        s.t.push_back(dt * static_cast<double>(k + 1));
+        s.q.push_back(p);
+        speed = target[k];
+        q += speed * dt;
+    }
+    return s;
+}
+
+/// One joint (LShoulderRoll, V = 5.33) driven into its upper limit at 0.9 V and clipped there
+/// for a few commands, then down as fast into its lower limit, clipped there too: the keys at
+/// the limits have neighbours that move fast (the clipping stops them within one command), and
+/// the curve through them must not cross the limits.
+Stream atLimit(double rate_hz) {
+    const auto& L = naoArmLimits()[1];
+    const double v = 0.9 * maxSpeeds(SpeedLimit::nominal)(1), dt = 1.0 / rate_hz;
+    Stream s;
+    double q = L.max_rad - 0.6;
+    for (int k = 0; k < 40; ++k) {
+        const double t = dt * (k + 1);
+        JointVector p = JointVector::Zero();
+        p(3) = -0.5;
+        p(7) = 0.5;
+        p(1) = std::clamp(q, L.min_rad, L.max_rad);
+        s.t.push_back(t);
+        s.q.push_back(p);
+        q += (k < 18 ? v : -v) * dt;
+        if (k == 18) q = L.max_rad;
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("keyframes: a fast reversal and keys at a joint limit keep the limits and the speed limit at 1 ms steps",
+          "[keyframes]") {
+    const double rate = GENERATE(50.0, 15.0, 10.0);
+    const int joint = GENERATE(0, 1);
+    const Stream s = joint == 0 ? reversal(rate) : atLimit(rate);
+    const double v = maxSpeeds(SpeedLimit::nominal)(joint);
+    // every command a point (trajectory.yaml at the command rate), reduced to 1 deg with one
+    // slope per key (trajectory.yaml thinned) and with corners (keyframes.json)
+    struct Case {
+        double tol_deg;
+        bool corners;
+    };
+    for (const Case c : {Case{-1.0, false}, Case{1.0, false}, Case{1.0, true}}) {
+        ReducerSettings set = settings(CurveKind::bezier, c.tol_deg, c.corners);
+        set.max_step_rad_s = 40.0 * 0.02;
+        if (c.corners) {
+            set.joints.fill(false);
+            set.joints[static_cast<std::size_t>(joint)] = true;
+        }
+        ReducerStats st;
+        const auto keys = reduce(set, s, &st);
+        INFO("rate " << rate << " joint " << joint << " tolerance " << c.tol_deg << " corners " << c.corners);
+        const Sampled r = sampleCurve(keys, joint, v, c.corners);
+        CHECK(r.speed_ratio <= 1.0 + 1e-9);
+        CHECK(r.past_limit <= 1e-12);
+        if (c.corners) CHECK(r.step <= 0.8 * (1.0 + 1e-9));
+        CHECK(st.segments_over_speed == 0);
+        CHECK(st.segments_over_limits == 0);
+        // every command is a key, or within the tolerance of the curve
+        std::size_t seg = 0;
+        double worst = 0.0;
+        for (std::size_t i = 0; i < s.t.size(); ++i)
+            worst = std::max(worst, std::fabs(curveAt(keys, joint, s.t[i], CurveKind::bezier, seg) - s.q[i](joint)));
+        CHECK(worst <= std::max(c.tol_deg, 0.0) * kDeg + 1e-12);
+        // the curve starts and ends at rest; keys between commands only where needed
+        CHECK(keys.front().slope_out(joint) == 0.0);
+        CHECK(keys.back().slope_in(joint) == 0.0);
+        long long between = 0;
+        for (const CurveKey& k : keys) between += k.sample < 0;
+        CHECK(between == st.keys_between);
+        if (joint == 0 && rate == 50.0) CHECK(between == 0);  // the 50 Hz reversal's slopes suffice
+    }
+}
+
+TEST_CASE("keyframes: a stop at a limit within one command needs keys between commands", "[keyframes]") {
+    // at 10 Hz the clipped joint goes from 4.8 rad/s to rest within one command: the slope at
+    // the limit is 0, and no slope before it makes the one cubic keep V, so keys are added
+    // there, and the curve still passes every command exactly
+    const Stream s = atLimit(10.0);
+    ReducerStats st;
+    const auto keys = reduce(settings(CurveKind::bezier, -1.0, false), s, &st);
+    CHECK(st.keys_between > 0);
+    CHECK(static_cast<long long>(keys.size()) == static_cast<long long>(s.t.size()) + st.keys_between);
+    std::size_t i = 0;
+    for (const CurveKey& k : keys) {
+        if (k.sample < 0) continue;
+        REQUIRE(i < s.t.size());
+        CHECK(k.time_s == s.t[i]);
+        CHECK(k.q == s.q[i]);
+        CHECK(k.sample == static_cast<long long>(i));
+        ++i;
+    }
+    CHECK(i == s.t.size());
+    for (std::size_t k = 0; k + 1 < keys.size(); ++k) CHECK(keys[k + 1].time_s - keys[k].time_s >= 1e-3);
+    // the joints that need no keys between keep their curves: cut, not changed
+    for (std::size_t k = 0; k < keys.size(); ++k)
+        for (int j : {0, 2, 3}) CHECK(keys[k].q(j) == Approx(s.q[0](j)).margin(1e-12));
+    const Sampled r = sampleCurve(keys, 1, maxSpeeds(SpeedLimit::nominal)(1), false);
+    CHECK(r.speed_ratio <= 1.0 + 1e-9);
+    CHECK(r.past_limit <= 1e-12);
+}
+
+TEST_CASE("keyframes: corners change the slope by at most the step allowed", "[keyframes]") {
+    // the motion of the corner test above: with the step bounded the keys are smooth where a
+    // corner would jump, and within the tolerance
+    const Stream s = motion(5, 10.0, 50.0, 0.95);
+    for (double step : {0.8, 0.05}) {
+        ReducerSettings set = settings(CurveKind::bezier, 1.0);
+        set.max_step_rad_s = step;
+        set.joints.fill(false);
+        set.joints[2] = true;
+        ReducerStats st;
+        const auto keys = reduce(set, s, &st);
+        const Sampled r = sampleCurve(keys, 2, maxSpeeds(SpeedLimit::nominal)(2), true);
+        CHECK(r.step <= step * (1.0 + 1e-9));
+        CHECK(r.speed_ratio <= 1.0 + 1e-9);
+        std::size_t seg = 0;
+        for (std::size_t i = 0; i < s.t.size(); ++i)
+            CHECK(std::fabs(curveAt(keys, 2, s.t[i], CurveKind::bezier, seg) - s.q[i](2)) <= 1.0 * kDeg);
+    }
 }

@@ -114,8 +114,12 @@ TEST_CASE("playback: Webots rows, ROS 2 points and Bezier keys of the same comma
     std::size_t points = 0;
     for (std::size_t at = ros.find("- positions"); at != std::string::npos; at = ros.find("- positions", at + 1))
         ++points;
-    if (!reduce) CHECK(points == static_cast<std::size_t>(n + 1));
-    CHECK(ros.find("    sec: 0\n    nanosec: 20000000\n") != std::string::npos);  // the first command
+    // every command, and before them the first command at rest at time 0
+    if (!reduce) CHECK(points == static_cast<std::size_t>(n + 2));
+    const std::size_t first = ros.find("- positions");
+    CHECK(ros.find("  velocities: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]\n", first) == ros.find("  velocities", first));
+    CHECK(ros.find("time_from_start:\n    sec: 0\n    nanosec: 0\n", first) == ros.find("time_from_start", first));
+    if (!reduce) CHECK(ros.find("    sec: 0\n    nanosec: 20000000\n") != std::string::npos);  // the first command
     CHECK(ros.find("    sec: 10\n    nanosec: 400000\n") != std::string::npos);   // the last one
 
     const auto doc = nlohmann::json::parse(slurp(kpath));

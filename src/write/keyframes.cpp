@@ -20,19 +20,21 @@
 // turning point both chords within 2V/3; at full speed within V/3 of each other): the commands
 // of a low rate (10-15 Hz) do. There the slope is the speed the faster chord's box asks for, at
 // most V and |m| h / 1 ms for either chord (m over h): still on the chords' side, but the curve
-// to a neighbour may then be faster than V or overshoot. Such an interval gets keys between its commands (emitBetween): the speed ramps
-// linearly from |sa| to W over tau, holds W, and ramps to |sb| over tau. A piece whose speed is
-// linear is a Hermite cubic whose c1 is the mean of its end slopes, so it is monotone and no
-// faster than its ends: with W in [0, V] the whole interval is monotone (inside the limits) and
-// under V. The area W (h - tau) + tau s / 2 = |m| h (s = |sa + sb|) gives
-// W = (|m| h - tau s / 2) / (h - tau), which tends to |m| < V as tau -> 0: W >= 0 for
-// tau <= 2 |m| h / s and W <= V for tau <= h (V - |m|) / (V - s / 2); tau is the least of these
-// and h / 2 over the joints that need keys (a ROS 2 point is shared by all joints), and the
-// other joints' curves are cut there unchanged. With end slopes of at most |m| h / 1 ms (the
-// cap above) 2 |m| h / s >= 1 ms; tau is shorter only next to a chord within a few thousandths
-// of V whose ends are slower, and such a chord's box asks both its ends for about V. The
-// ramps are at least kMinRamp_s long, so that a ROS 2 point's nanosecond times stay apart.
-// Only commands faster than V themselves (|m| > V) leave a curve over the speed limit.
+// to a neighbour may then be faster than V or overshoot. Such an interval gets keys between
+// its commands (emitBetween): the speed ramps linearly from |sa| to W over tau, holds W, and
+// ramps to |sb| over tau. A piece whose speed is linear is a Hermite cubic whose c1 is the mean
+// of its end slopes, so it is monotone and no faster than its ends: with W in [0, V] the whole
+// interval is monotone (inside the limits) and under V. The area
+// W (h - tau) + tau s / 2 = |m| h (s = |sa + sb|) gives W = (|m| h - tau s / 2) / (h - tau),
+// which tends to |m| < V as tau -> 0: W >= 0 for tau <= 2 |m| h / s and W <= V for
+// tau <= h (V - |m|) / (V - s / 2). tau is the least of these and h / 2 over the joints that
+// need keys (a ROS 2 point is shared by all joints); the other joints' curves are cut there
+// unchanged. With end slopes of at most |m| h / 1 ms (the cap above), 2 |m| h / s >= 1 ms;
+// tau is shorter only next to a chord within a few thousandths of V whose ends are slower, and
+// such a chord's box asks both its ends for about V. The ramps are at least kMinRamp_s long,
+// so that a ROS 2 point's nanosecond times stay apart. Only a chord at or above V with slower
+// ends (the commands themselves as fast as that), or a ramp held at kMinRamp_s, can leave a
+// curve over the speed limit; the report counts such segments and warns about them.
 #include <algorithm>
 #include <cmath>
 #include <utility>

@@ -1,5 +1,7 @@
 // The primitive libraries beyond the thesis' cosines: Fourier and cubic B-spline bases over a
 // window's span, and sampled curves read from a file.
+#include <sys/stat.h>
+
 #include <cmath>
 #include <string_view>
 
@@ -210,6 +212,15 @@ void parsePrimitives(const std::string& spec, double span_s, PrimitiveLibrary& l
     if (colon != std::string::npos && colon > 0 && spec.find('/') == std::string::npos &&
         spec.find('.') > colon)
         bad("unknown library '" + head + "'; use thesis, fourier:K, bspline:S[:L] or a CSV file");
+    // A bare word (no '/', no '.') is a library's name unless a file of that name exists:
+    // a misspelt "spline" or "fourier" without K is a usage error, not a missing input.
+    struct stat st {};
+    if (spec.find('/') == std::string::npos && spec.find('.') == std::string::npos &&
+        ::stat(spec.c_str(), &st) != 0) {
+        if (spec == "fourier" || spec == "bspline")
+            bad("'" + spec + "' needs its number: " + (spec == "fourier" ? "fourier:K" : "bspline:S[:L]"));
+        bad("unknown library '" + spec + "'; use thesis, fourier:K, bspline:S[:L] or a CSV file");
+    }
     lib.kind = PrimitiveKind::file;
     lib.curves = readPrimitiveFile(spec);
 }

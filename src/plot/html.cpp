@@ -205,7 +205,8 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
                          "</td><td class=\"num\">" + fixed(w.end_s, 2) + "</td><td class=\"num\">" +
                          (w.samples >= 0 ? std::to_string(w.samples) : std::string("\u2013")) +
                          "</td><td>" + esc(st) + "</td><td class=\"num\">" +
-                         general(w.condition, 3) + "</td>";
+                         (std::isfinite(w.condition) || w.status.empty() ? general(w.condition, 3) : std::string("singular")) +
+                         "</td>";
                     first = false;
                 } else {
                     o += "<td></td><td></td><td></td><td></td><td></td><td></td>";

@@ -633,6 +633,7 @@ std::string weightsSvg(const WeightTable& table, const std::vector<double>& freq
         if (!w.status.empty()) t += ", " + w.status;
         if (w.partial) t += ", partial";
         if (std::isfinite(w.condition)) t += ", condition " + general(w.condition, 3);
+        else if (!w.status.empty()) t += ", singular";  // an empty condition field: Psi is singular
         o += "><title>" + escapeXml(t) + "</title></rect>\n";
     }
     o += "</g>\n";

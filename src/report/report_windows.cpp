@@ -100,7 +100,7 @@ void ReportWindowsSink::onWindow(const WindowResult& w, const std::vector<Sample
     pad(formatFixed(w.start_s, 1), 9);
     pad(formatFixed(w.end_s, 1), 9);
     pad(std::to_string(w.samples), 8);
-    pad(std::isfinite(w.solution.condition) ? formatFixed(w.solution.condition, 0) : "inf", 12);
+    pad(std::isfinite(w.solution.condition) ? formatFixed(w.solution.condition, 0) : "singular", 12);
     pad(std::string(solveStatusName(w.solution.status)) + (w.partial ? "*" : ""), 11);
     for (int j = 0; j < kNumArmJoints; ++j)
         pad(formatFixed(w.joints[static_cast<std::size_t>(j)].rms_composed * 180.0 / M_PI, 2), 8);

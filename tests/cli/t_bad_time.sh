@@ -13,6 +13,17 @@ expect_eq "$(cut -d, -f1 out_ok/weights.csv | sort -u | tr '\n' ' ')" "0 3 windo
 { echo "$H"; row 1; } > single.csv
 fit_repairs single.csv '"status": "truncated"'
 grep -q '"partial": true' out_ok/report.json && pass || fail "single frame window not partial"
+# its Psi is singular: the condition number is not written as inf anywhere, but as the
+# documented empty field (weights.csv), null (report.json) and "singular" (report.txt, report.html)
+run "$OBC" fit single.csv -o single --plots -q
+expect_status 0
+if grep -qw inf single/weights.csv single/report.txt single/report.json single/report.html; then
+  fail "a singular window's condition number written as inf: $(grep -lw inf single/*)"
+else pass; fi
+expect_eq "$(cut -d, -f14 single/weights.csv | sort -u | tr '\n' ' ')" " condition " "weights.csv's empty condition"
+grep -q '"condition": null' single/report.json && pass || fail "report.json's condition is not null"
+grep -qE '^ +0 +0\.0 +5\.0 +1 +singular truncated\*' single/report.txt && pass || fail "report.txt's singular window: $(grep -A1 '^window' single/report.txt)"
+grep -q '<td class="num">singular</td>' single/report.html && pass || fail "report.html's singular window"
 # fewer samples in a window than primitives
 { echo "$H"; for i in $(seq 1 160); do row $i; done; } > short-tail.csv
 fit_repairs short-tail.csv '"windows_truncated": 1'

@@ -80,6 +80,14 @@ expect_status 66
 run "$OBC" fit wave.csv -o bad6 --primitives bsplin:0.5
 expect_status 2
 expect_stderr "unknown library 'bsplin'"
+# a misspelt library without a colon is a usage error naming the libraries, not a missing file
+run "$OBC" fit wave.csv -o bad10 --primitives spline
+expect_status 2
+expect_stderr "obc: error: --primitives 'spline': unknown library 'spline'; use thesis, fourier:K, bspline:S[:L] or a CSV file"
+expect_no_path bad10
+run "$OBC" fit wave.csv -o bad11 --primitives bspline
+expect_status 2
+expect_stderr "'bspline' needs its number: bspline:S[:L]"
 run "$OBC" fit wave.csv -o bad9 --primitives bspline:0.5:-1
 expect_status 2
 expect_stderr "obc: error: --primitives 'bspline:0.5:-1': the smoothness penalty L must be 0 to 1e+06"

@@ -166,6 +166,14 @@ done
 grep -q "be opened, 69 the ROS bag reader's module .obc-rosbag.so. cannot be loaded, 70 internal error" \
   "$OBC_SOURCE_DIR/README.md" && pass || fail "README lacks exit status 69 or 70"
 
+# --help's --speed-limit range is what is accepted: 0.01 to 1 (0 and 0.005 are refused)
+run "$OBC" fit --help
+expect_stdout "FRACTION (0.01 to 1) of the nominal speeds"
+usage_fails "--speed-limit FRACTION must be from 0.01" --speed-limit 0
+usage_fails "--speed-limit FRACTION must be from 0.01" --speed-limit 0.005
+run "$OBC" fit "$DATA/wave.csv" -o sl001 -q --speed-limit 0.01 --outputs report
+expect_status 0
+
 # an unknown command is named, with the closest one
 run "$OBC" fitt wave.csv
 expect_status 2

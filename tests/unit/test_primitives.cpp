@@ -79,6 +79,10 @@ TEST_CASE("Fourier basis: each of its own harmonics gets weight 1, the others 0"
 TEST_CASE("primitive library names: unknown libraries and out-of-range values are usage errors", "[primitives]") {
     PrimitiveLibrary lib;
     CHECK_THROWS_WITH(parsePrimitives("fourir:3", 5.0, lib), Catch::Contains("unknown library 'fourir'"));
+    CHECK_THROWS_WITH(parsePrimitives("spline", 5.0, lib),
+                      Catch::Contains("unknown library 'spline'; use thesis, fourier:K, bspline:S[:L] or a CSV file"));
+    CHECK_THROWS_WITH(parsePrimitives("fourier", 5.0, lib), Catch::Contains("'fourier' needs its number: fourier:K"));
+    CHECK_THROWS_WITH(parsePrimitives("Thesis", 5.0, lib), Catch::Contains("unknown library 'Thesis'"));
     CHECK_THROWS_WITH(parsePrimitives("fourier:8", 5.0, lib), Catch::Contains("0 to 7"));
     CHECK_THROWS_WITH(parsePrimitives("fourier:1.5", 5.0, lib), Catch::Contains("whole number"));
     CHECK_THROWS_WITH(parsePrimitives("bspline:0", 5.0, lib), Catch::Contains("positive"));

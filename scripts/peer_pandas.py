@@ -192,7 +192,7 @@ def run(capture, out_dir, timings, exact=False):
         columns[name + "_human"] = human[:, j]
         columns[name + "_composed"] = composed[:, j]
         columns[name + "_regulated"] = regulated[:, j]
-        columns[name + "_command"] = command[:, j]
+        columns[name + "_persample"] = command[:, j]  # obc's J_persample (J_command in 0.1.0)
     pd.DataFrame(columns).to_csv(os.path.join(out_dir, "trajectory.csv"), index=False)
     commands = pd.DataFrame(command, columns=JOINTS)
     commands.insert(0, "time", time_s)

@@ -36,9 +36,12 @@ public:
     long long chunks() const { return static_cast<long long>(chunk_starts_.size()); }
     /// Also hands every key to `l` (the playback files), or to no one (null).
     void setListener(CommandListener* l) { listener_ = l; }
+    /// Also hands every key, first, to `l` (trajectory.csv's J_played), or to no one (null).
+    void setPlayed(CommandListener* l) { played_ = l; }
 
 private:
     CommandListener* listener_ = nullptr;
+    CommandListener* played_ = nullptr;
     OutputFile* csv_;
     bool live_;
     std::unique_ptr<OutputFile> times_;

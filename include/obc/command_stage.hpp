@@ -60,14 +60,24 @@ struct CommandStageStats {
         double distance_m = 0.0;
     };
     std::vector<Collision> colliding;
-    /// Mean limb-direction error [deg] over the capture's keys (L upper arm, L forearm,
-    /// R upper arm, R forearm) of the target and of the command, both against the human.
+    /// Mean limb-direction error [deg] (L upper arm, L forearm, R upper arm, R forearm) of the
+    /// target and of the command, both against the human: over the capture's keys here;
+    /// runFit replaces them with PlayedFrames' over the frames, what the report gives.
     std::array<double, 4> limb_target_deg{}, limb_command_deg{};
     /// What the stage decided that a user should know (auto rate or tempo at their bounds).
     std::vector<std::string> warnings;
 };
 
 struct CommandStageCollision;
+
+/// Told, in order, the key time of each capture sample the stage keys: the lead-in plus the
+/// tempo times the sample's capture time (pauses longer than kMaxPauseSeconds shortened), the
+/// time at which the robot plays that frame (trajectory.csv's J_played).
+class SampleKeyTimes {
+public:
+    virtual ~SampleKeyTimes() = default;
+    virtual void sampleAt(double key_time_s) = 0;
+};
 
 /// The safe command stage as a WindowSink: each window's samples become keys as it closes;
 /// finish() plays the lead-out. With `tempo` auto the target is spooled and keyed at the end.
@@ -80,6 +90,9 @@ public:
     /// After the last window: the lead-out (and with tempo auto, everything).
     void finish();
     const CommandStageStats& stats() const { return stats_; }
+    /// Mutable for the figures measured from the keys at the frames' times (the report).
+    CommandStageStats& stats() { return stats_; }
+    void setSampleKeyTimes(SampleKeyTimes* s) { sample_times_ = s; }
 
 private:
     struct Sample {
@@ -115,6 +128,7 @@ private:
     std::array<double, 4> limb_target_sum_{}, limb_command_sum_{};
     bool have_min_distance_ = false;
     std::unique_ptr<CommandStageCollision> collision_;
+    SampleKeyTimes* sample_times_ = nullptr;
     // tempo auto
     std::FILE* spool_ = nullptr;
     long long spooled_ = 0;

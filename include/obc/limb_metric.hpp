@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "obc/limits.hpp"
@@ -47,15 +48,21 @@ struct LimbErrorSummary {
 /// Appendix-A angles clipped to the limits and speed limited, no composition), the composed,
 /// regulated and command angles, against the subject's own limb directions. With a series
 /// file, also writes per sample the time and the frame's error of each stage.
+class PlayedFrames;  // obc/played_frames.hpp
+
 class LimbErrorSink final : public WindowSink {
 public:
-    explicit LimbErrorSink(SpeedLimit speed_limit, OutputFile* series = nullptr);
+    /// With `played` (the safe stage), the fourth stage is the per-sample commands'
+    /// (persample_deg) and each series row goes to `played`, which adds command_deg.
+    explicit LimbErrorSink(SpeedLimit speed_limit, OutputFile* series = nullptr, PlayedFrames* played = nullptr);
     void onWindow(const WindowResult& w, const std::vector<SampleOut>& samples) override;
     LimbErrorSummary summary() const;
 
 private:
     SpeedLimiter floor_limiter_;
     OutputFile* series_;
+    PlayedFrames* played_;
+    std::string row_;
     std::array<std::array<DegreeHistogram, 5>, 4> hist_;
 };
 

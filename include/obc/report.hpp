@@ -7,6 +7,7 @@
 
 #include "obc/angle_stream.hpp"
 #include "obc/command_stage.hpp"
+#include "obc/played_frames.hpp"
 #include "obc/limb_metric.hpp"
 #include "obc/options.hpp"
 #include "obc/output.hpp"
@@ -46,6 +47,10 @@ struct RunReport {
     LimbErrorSummary limb;  ///< the limb-direction error of each stage
     CommandOptions command;
     CommandStageStats command_stats;  ///< safe == false for the plain stage
+    /// The safe stage's keys at the frames' times: the report's command rows. Without it
+    /// (the plain stage) the command rows are the per-sample commands', which it plays.
+    bool has_played = false;
+    PlayedSummary played;
     /// The playback files' part (motion, keyframes, ros): report.json's `"playback": {...}`
     /// member, report.txt's lines and warnings; empty when none of them is written.
     std::string playback_json, playback_text;

@@ -33,12 +33,15 @@ public:
         bool trajectory = true;     ///< trajectory.csv rows
         bool commands_csv = true;   ///< commands.csv rows
         bool commands_json = true;  ///< commands.json lists: times and one per joint
+        /// trajectory.csv rows end in J_played = J_persample (the plain stage); otherwise
+        /// they end after the last J_persample and the safe stage's keys add J_played
+        bool played_inline = true;
     };
     WindowText(double lead_in_s, Parts parts) : lead_in_s_(lead_in_s), parts_(parts) {}
     void format(const std::vector<SampleOut>& samples);
 
     /// The window's rows of trajectory.csv (time and J_human, J_composed, J_regulated,
-    /// J_command per joint), each ending in '\n'.
+    /// J_persample per joint, then J_played per joint when `played_inline`), each ending in '\n'.
     std::string_view trajectoryRows() const { return traj_.view(); }
     /// The window's rows of commands.csv (time and the eight commands).
     std::string_view commandRows() const { return csv_.view(); }
@@ -68,7 +71,8 @@ private:
     std::array<Piece, kNumArmJoints> angles_;
 };
 
-/// trajectory.csv: time and J_human, J_composed, J_regulated, J_command per joint.
+/// trajectory.csv: time and J_human, J_composed, J_regulated, J_persample per joint, then
+/// J_played per joint (the rows as WindowText formats them, or as PlayedFrames completes them).
 class TrajectoryCsvWriter {
 public:
     TrajectoryCsvWriter(OutputFile& out, bool flush_each_window);

@@ -22,6 +22,7 @@ CommandKeyWriter::CommandKeyWriter(OutputFile* csv, bool json, bool live) : csv_
 CommandKeyWriter::~CommandKeyWriter() = default;
 
 void CommandKeyWriter::key(double time_s, const JointVector& q) {
+    if (played_) played_->command(time_s, q);
     // Each number is formatted once, into the CSV row, after its comma; commands.json's lists
     // take it from there with that comma (but the first key's).
     char row[(1 + kNumArmJoints) * (kNumberRoom + 1) + 1];

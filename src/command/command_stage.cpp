@@ -153,6 +153,7 @@ void CommandStage::addSample(const Sample& in) {
     s.t_s = pauses_.map(in.t_s);
     stats_.pauses_shortened = pauses_.shortened;
     if (!started_) start(s);
+    if (sample_times_) sample_times_->sampleAt(capture_origin_s_ + stats_.tempo_factor * s.t_s);
     keyCaptureUpTo(s);
     prev_ = s;
     have_prev_ = true;

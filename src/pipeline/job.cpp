@@ -15,6 +15,7 @@
 #include "obc/input.hpp"
 #include "obc/output.hpp"
 #include "obc/playback.hpp"
+#include "obc/played_frames.hpp"
 #include "obc/plot.hpp"
 #include "obc/reader.hpp"
 #include "obc/report.hpp"
@@ -31,10 +32,11 @@ namespace {
 /// formatted once, for the text writers there are, before the other sinks get the window.
 class RunWriters final : public WindowSink {
 public:
+    /// With `played` (the safe stage) the trajectory rows go to it, which adds J_played.
     RunWriters(double lead_in_s, TrajectoryCsvWriter* traj, CommandsCsvWriter* csv, CommandsJsonWriter* json,
-               std::vector<WindowSink*> sinks)
-        : lead_in_s_(lead_in_s), parts_{traj != nullptr, csv != nullptr, json != nullptr},
-          text_(lead_in_s, parts_), traj_(traj), csv_(csv), json_(json), sinks_(std::move(sinks)) {}
+               PlayedFrames* played, std::vector<WindowSink*> sinks)
+        : lead_in_s_(lead_in_s), parts_{traj != nullptr, csv != nullptr, json != nullptr, played == nullptr},
+          text_(lead_in_s, parts_), traj_(traj), csv_(csv), json_(json), played_(played), sinks_(std::move(sinks)) {}
     /// Whether windows are formatted; an empty text of the settings they are formatted with.
     bool formats() const { return traj_ || csv_ || json_; }
     WindowText emptyText() const { return WindowText(lead_in_s_, parts_); }
@@ -44,7 +46,8 @@ public:
     }
     /// A window whose text is formatted already.
     void write(const WindowResult& w, const std::vector<SampleOut>& samples, const WindowText& text) {
-        if (traj_) traj_->write(text);
+        if (played_) played_->window(traj_ ? &text : nullptr, samples);
+        else if (traj_) traj_->write(text);
         if (csv_) csv_->write(text);
         if (json_) json_->write(text);
         for (WindowSink* s : sinks_) s->onWindow(w, samples);
@@ -60,6 +63,7 @@ private:
     TrajectoryCsvWriter* traj_;
     CommandsCsvWriter* csv_;
     CommandsJsonWriter* json_;
+    PlayedFrames* played_;
     std::vector<WindowSink*> sinks_;
 };
 
@@ -193,7 +197,7 @@ private:
     void makeTextWriters();
     void makeTableWriters(const FitInput& input);
     void makePlayers(const FitInput& input);
-    void makeCommandFeed();
+    void makeCommandFeed(const FitInput& input);
 
     const FitJob& job_;
     const bool safe_, folder_;
@@ -205,6 +209,7 @@ private:
     OutputFile* commands_csv_ = nullptr;
     OutputFile* limb_series_ = nullptr;
     std::unique_ptr<TrajectoryCsvWriter> traj_csv_;
+    OutputFile* traj_file_ = nullptr;
     std::unique_ptr<CommandsCsvWriter> cmd_csv_;
     std::unique_ptr<CommandsJsonWriter> cmd_json_;
     ReportWindowsSink report_windows_;
@@ -217,6 +222,7 @@ private:
     CommandFanOut listeners_;
     std::unique_ptr<PlainCommandFeed> plain_feed_;
     std::unique_ptr<LimbErrorSink> limb_;
+    std::unique_ptr<PlayedFrames> played_;  // the safe stage: the keys at the frames' times
     std::vector<WindowSink*> sinks_{&report_windows_};
 };
 
@@ -234,10 +240,8 @@ FitWriters::FitWriters(const FitJob& job, const FitInput& input)
     makeTextWriters();
     makeTableWriters(input);
     makePlayers(input);
-    makeCommandFeed();
     if (job.plots) limb_series_ = open("limb_error.csv");  // for the plot over time
-    limb_ = std::make_unique<LimbErrorSink>(job.options.speed_limit, limb_series_);
-    sinks_.push_back(limb_.get());
+    makeCommandFeed(input);
 }
 
 OutputFile* FitWriters::open(const char* file) {
@@ -257,7 +261,10 @@ bool FitWriters::goes(const char* file) const {
 /// trajectory.csv and commands.csv/.json, fed each window's text (RunWriters).
 void FitWriters::makeTextWriters() {
     if (has(Artefact::trajectory))
-        if (OutputFile* f = open("trajectory.csv")) traj_csv_ = std::make_unique<TrajectoryCsvWriter>(*f, !folder_);
+        if (OutputFile* f = open("trajectory.csv")) {
+            traj_csv_ = std::make_unique<TrajectoryCsvWriter>(*f, !folder_);
+            traj_file_ = f;
+        }
     if (!has(Artefact::commands)) return;
     commands_csv_ = open("commands.csv");
     if (safe_) return;  // the command stage writes them (makeCommandFeed)
@@ -308,9 +315,10 @@ void FitWriters::makePlayers(const FitInput& input) {
 /// The commands, to commands.csv/.json (the safe stage) and to the listeners: from the safe
 /// stage's keys, or from the plain stage's commands. In a folder the safe stage always runs:
 /// the report gives its figures, also without commands.csv/.json.
-void FitWriters::makeCommandFeed() {
+void FitWriters::makeCommandFeed(const FitInput& input) {
     const bool listening = !listeners_.empty();
-    if (safe_ && (folder_ || has(Artefact::commands) || has(Artefact::report) || listening)) {
+    if (safe_ && (folder_ || has(Artefact::commands) || has(Artefact::report) || has(Artefact::trajectory) ||
+                  listening)) {
         const bool json = folder_ && has(Artefact::commands);
         keys_ = std::make_unique<CommandKeyWriter>(commands_csv_, json, !folder_ && commands_csv_);
         if (listening) keys_->setListener(&listeners_);
@@ -318,19 +326,36 @@ void FitWriters::makeCommandFeed() {
         plain_feed_ = std::make_unique<PlainCommandFeed>(job_.options.lead_in_s, listeners_);
         sinks_.push_back(plain_feed_.get());
     }
+    // The limb-direction error before the command stage: with the safe stage, its series rows
+    // wait in PlayedFrames for the keys the stage makes of the same window.
+    if (keys_) {
+        OutputFile* traj = traj_csv_ ? traj_file_ : nullptr;
+        played_ = std::make_unique<PlayedFrames>(traj, limb_series_, !folder_ && !input.in->isRegularFile());
+        keys_->setPlayed(played_.get());
+    }
+    limb_ = std::make_unique<LimbErrorSink>(job_.options.speed_limit, limb_series_, played_.get());
+    sinks_.push_back(limb_.get());
     if (keys_) {
         command_stage_ = std::make_unique<CommandStage>(job_.options, job_.command, *keys_);
+        command_stage_->setSampleKeyTimes(played_.get());
         sinks_.push_back(command_stage_.get());
     }
 }
 
 void FitWriters::run(FitInput& input, RunReport& rep) {
-    RunWriters writers(job_.options.lead_in_s, traj_csv_.get(), cmd_csv_.get(), cmd_json_.get(), sinks_);
+    RunWriters writers(job_.options.lead_in_s, traj_csv_.get(), cmd_csv_.get(), cmd_json_.get(), played_.get(),
+                       sinks_);
     rep.totals = compose(*input.stream, job_.options, writers, input.threaded);
     input.ahead.reset();  // its thread is done with the reader
     if (command_stage_) {
         command_stage_->finish();
         keys_->flush();
+        played_->finish();
+        rep.played = played_->summary();
+        rep.has_played = true;
+        // the command stage's limb-direction error: over the frames, the keys at their times
+        command_stage_->stats().limb_target_deg = rep.played.target_deg;
+        command_stage_->stats().limb_command_deg = rep.played.command_deg;
         rep.command_stats = command_stage_->stats();
     }
     rep.reader = input.reader->info();

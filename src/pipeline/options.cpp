@@ -118,7 +118,7 @@ std::vector<SettingSpec> thesisSettings() {
         Spec("--speed-limit", "LIMIT",
              "Joint speed limit: FRACTION (0.01 to 1) of the nominal speeds, nominal (6.14 / 5.33 rad/s), "
              "noload (8.27 / 7.19 rad/s) or off [safe stage: nominal; plain stage and trajectory.csv's "
-             "J_command: noload]")
+             "J_persample: noload]")
             .noDefault()
             .json("speed_limit",
                   [](const O& o) {

@@ -18,7 +18,9 @@ namespace obc::plot {
 
 /// The four curves of a joint in trajectory.csv, in column order.
 inline constexpr int kNumCurves = 4;
-inline constexpr std::array<std::string_view, kNumCurves> kCurveNames = columns::kTrajectoryCurves;
+/// The curves drawn: trajectory.csv's J_human, J_composed, J_regulated and J_played (the
+/// commands the robot plays), named as before J_played was written.
+inline constexpr std::array<std::string_view, kNumCurves> kCurveNames = {"human", "composed", "regulated", "command"};
 
 /// One joint's picture.
 struct JointPlot {

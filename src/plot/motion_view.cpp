@@ -123,7 +123,10 @@ MotionTrack readMotionTrack(const std::string& path, std::size_t max_frames) {
     std::array<int, 16> col{};
     for (int j = 0; j < 8; ++j) {
         col[static_cast<std::size_t>(j)] = column(std::string(kArmJointNames[j]) + "_human");
-        col[static_cast<std::size_t>(8 + j)] = column(std::string(kArmJointNames[j]) + "_command");
+        // the NAO plays the keys: J_played at the frame's time (J_command in a result of 0.1.0)
+        int c = column(std::string(kArmJointNames[j]) + "_played");
+        if (c < 0) c = column(std::string(kArmJointNames[j]) + "_command");
+        col[static_cast<std::size_t>(8 + j)] = c;
     }
     if (c_time < 0 || std::any_of(col.begin(), col.end(), [](int c) { return c < 0; }))
         return tr;  // not a trajectory with both series: no view

@@ -381,8 +381,14 @@ std::array<JointPlot, 8> readTrajectory(const std::string& path, int buckets,
     int missing_count = 0;
     for (std::size_t j = 0; j < 8; ++j)
         for (std::size_t c = 0; c < static_cast<std::size_t>(kNumCurves); ++c) {
-            std::string name = columns::trajectory(j, c);
+            // the command curve is what the robot plays, J_played; a result of obc 0.1.0 has
+            // only J_command (the per-sample commands)
+            std::string name = c == 3 ? columns::played(j) : columns::trajectory(j, c);
             int k = columnOf(header, name);
+            if (k < 0 && c == 3) {
+                const std::string old_name = std::string(kArmJointNames[j]) + "_command";
+                if ((k = columnOf(header, old_name)) >= 0) name = old_name;
+            }
             col[j * kNumCurves + c] = k;
             if (k >= 0) {
                 ++found;

@@ -7,6 +7,7 @@
 #include "obc/limb_error.hpp"
 #include "obc/numbers.hpp"
 #include "obc/output.hpp"
+#include "obc/played_frames.hpp"
 #include "obc/result_columns.hpp"
 
 namespace obc {
@@ -31,16 +32,18 @@ double DegreeHistogram::quantile(double q) const {
     return 180.0;
 }
 
-LimbErrorSink::LimbErrorSink(SpeedLimit speed_limit, OutputFile* series)
-    : floor_limiter_(maxSpeeds(speed_limit)), series_(series) {
-    if (series_) series_->buf() += columns::limbErrorHeader();
+LimbErrorSink::LimbErrorSink(SpeedLimit speed_limit, OutputFile* series, PlayedFrames* played)
+    : floor_limiter_(maxSpeeds(speed_limit)), series_(series), played_(series ? played : nullptr) {
+    if (series_) series_->buf() += played_ ? columns::limbErrorHeaderSafe() : columns::limbErrorHeader();
 }
 
 void LimbErrorSink::onWindow(const WindowResult&, const std::vector<SampleOut>& samples) {
     for (const SampleOut& s : samples) {
         const JointVector floor = floor_limiter_.step(s.t_s, clipToLimits(s.subject));
         const JointVector* stage[4] = {&floor, &s.composed, &s.regulated, &s.command};
-        if (series_) appendNumber(series_->buf(), s.time_s);
+        std::string& row = played_ ? row_ : series_ ? series_->buf() : row_;
+        if (played_) row.clear();
+        if (series_) appendNumber(row, s.time_s);
         // The subject's directions once; a stage equal to the subject has no error, one equal
         // to the stage before it the same (the results are those of limbDirectionErrors).
         const std::array<Vec3, 4> subject = naoLimbDirections(s.subject);
@@ -55,12 +58,14 @@ void LimbErrorSink::onWindow(const WindowResult&, const std::vector<SampleOut>& 
             const double frame = e.meanDeg();
             hist_[k][4].add(frame);
             if (series_) {
-                series_->buf() += ',';
-                appendNumber(series_->buf(), frame);
+                row += ',';
+                appendNumber(row, frame);
             }
         }
-        if (series_) {
-            series_->buf() += '\n';
+        if (played_) {
+            played_->limbRow(row);  // it adds command_deg, the keys' at the frame's time
+        } else if (series_) {
+            row += '\n';
             series_->maybeFlush();
         }
     }

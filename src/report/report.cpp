@@ -99,13 +99,24 @@ ReportJson summaryJson(const RunTotals& t) {
             {"blend_bounded", t.blend_bounded}};
 }
 
-ReportJson limbJson(const LimbErrorSummary& limb) {
+/// The limb-direction error of each stage; with the safe stage "command" is the keys' at the
+/// frames' times and "persample" follows it, the per-sample commands'.
+ReportJson limbJson(const RunReport& r) {
+    const LimbErrorSummary& limb = r.limb;
     ReportJson stages = ReportJson::object();
     for (std::size_t k = 0; k < kLimbStages.size(); ++k) {
         ReportJson limbs = ReportJson::object();
+        const bool played = r.has_played && k + 1 == kLimbStages.size();
         for (std::size_t l = 0; l < kLimbNames.size(); ++l)
-            limbs[kLimbNames[l]] = {{"mean", limb.mean_deg[k][l]}, {"p95", limb.p95_deg[k][l]}};
+            limbs[kLimbNames[l]] = {{"mean", played ? r.played.limb_mean_deg[l] : limb.mean_deg[k][l]},
+                                    {"p95", played ? r.played.limb_p95_deg[l] : limb.p95_deg[k][l]}};
         stages[kLimbStages[k]] = limbs;
+    }
+    if (r.has_played) {
+        ReportJson limbs = ReportJson::object();
+        for (std::size_t l = 0; l < kLimbNames.size(); ++l)
+            limbs[kLimbNames[l]] = {{"mean", limb.mean_deg[3][l]}, {"p95", limb.p95_deg[3][l]}};
+        stages["persample"] = limbs;
     }
     return stages;
 }
@@ -119,18 +130,28 @@ ReportJson jointsJson(const RunReport& r) {
         const auto ku = static_cast<std::size_t>(k);
         const JointTotals& t = r.totals.joints[ku];
         auto stat = [n](double sumsq, double mx) { return ReportJson{{"rms_rad", rms(sumsq, n)}, {"max_rad", mx}}; };
-        joints.push_back({{"name", std::string(kArmJointNames[ku])},
-                          {"min_rad", lim[ku].min_rad},
-                          {"max_rad", lim[ku].max_rad},
-                          {"max_speed_rad_s", finiteOrNull(vmax(k))},  // null: --speed-limit off
-                          {"cost", t.cost},
-                          {"composed", stat(t.sumsq_composed, t.max_composed)},
-                          {"regulated", stat(t.sumsq_regulated, t.max_regulated)},
-                          {"command", stat(t.sumsq_command, t.max_command)},
-                          {"boundary_jump_rad",
-                           {{"composed", t.jump_composed}, {"regulated", t.jump_regulated}, {"command", t.jump_command}}},
-                          {"clipped", t.clipped},
-                          {"speed_limited", t.speed_limited}});
+        ReportJson j = {{"name", std::string(kArmJointNames[ku])},
+                        {"min_rad", lim[ku].min_rad},
+                        {"max_rad", lim[ku].max_rad},
+                        {"max_speed_rad_s", finiteOrNull(vmax(k))},  // null: --speed-limit off
+                        {"cost", t.cost},
+                        {"composed", stat(t.sumsq_composed, t.max_composed)},
+                        {"regulated", stat(t.sumsq_regulated, t.max_regulated)}};
+        if (r.has_played) {
+            // the safe stage: "command" is what the robot plays, the keys at the frames' times
+            j["command"] = ReportJson{{"rms_rad", rms(r.played.sumsq[ku], r.played.samples)},
+                                      {"max_rad", r.played.max[ku]}};
+            j["persample"] = stat(t.sumsq_command, t.max_command);
+            j["boundary_jump_rad"] = {
+                {"composed", t.jump_composed}, {"regulated", t.jump_regulated}, {"persample", t.jump_command}};
+        } else {
+            j["command"] = stat(t.sumsq_command, t.max_command);
+            j["boundary_jump_rad"] = {
+                {"composed", t.jump_composed}, {"regulated", t.jump_regulated}, {"command", t.jump_command}};
+        }
+        j["clipped"] = t.clipped;
+        j["speed_limited"] = t.speed_limited;
+        joints.push_back(std::move(j));
     }
     return joints;
 }
@@ -332,7 +353,7 @@ void writeReportJson(OutputFile& out, const RunReport& r, ReportWindowsSink& win
                              {"input", inputJson(r)},
                              {"settings", settingsJson(r.options)},
                              {"summary", summaryJson(r.totals)},
-                             {"limb_direction_error_deg", limbJson(r.limb)},
+                             {"limb_direction_error_deg", limbJson(r)},
                              {"joints", jointsJson(r)},
                              {"command_stage", commandStageJson(r)}};
     // The top level: a member a line; the windows' lists are streamed from their spools.
@@ -440,19 +461,34 @@ void txtErrors(std::string& b, const RunReport& r) {
          pad("reg rms", 10) + pad("reg max", 10) + pad("cmd rms", 10) + pad("cmd max", 10) +
          pad("jump c", 9) + pad("jump r", 9) + pad("clipped", 9) + pad("slowed", 8));
     for (int k = 0; k < kNumArmJoints; ++k) {
-        const JointTotals& t = r.totals.joints[static_cast<std::size_t>(k)];
+        const auto ku = static_cast<std::size_t>(k);
+        const JointTotals& t = r.totals.joints[ku];
         const long long n = r.totals.samples;
-        line(left("  " + std::string(kArmJointNames[static_cast<std::size_t>(k)]), 17) +
+        line(left("  " + std::string(kArmJointNames[ku]), 17) +
              pad(formatFixed(t.cost, 4), 12) + pad(formatFixed(rms(t.sumsq_composed, n) * kDeg, 2), 10) +
              pad(formatFixed(t.max_composed * kDeg, 2), 10) +
              pad(formatFixed(rms(t.sumsq_regulated, n) * kDeg, 2), 10) +
              pad(formatFixed(t.max_regulated * kDeg, 2), 10) +
-             pad(formatFixed(rms(t.sumsq_command, n) * kDeg, 2), 10) +
-             pad(formatFixed(t.max_command * kDeg, 2), 10) + pad(formatFixed(t.jump_composed * kDeg, 2), 9) +
+             pad(formatFixed((r.has_played ? rms(r.played.sumsq[ku], r.played.samples) : rms(t.sumsq_command, n)) *
+                                 kDeg, 2), 10) +
+             pad(formatFixed((r.has_played ? r.played.max[ku] : t.max_command) * kDeg, 2), 10) +
+             pad(formatFixed(t.jump_composed * kDeg, 2), 9) +
              pad(formatFixed(t.jump_regulated * kDeg, 2), 9) + pad(std::to_string(t.clipped), 9) +
              pad(std::to_string(t.speed_limited), 8));
     }
     line("  (jump c / jump r: largest change across a window boundary before / after the PI regulator)");
+    if (r.has_played) {
+        line("  (cmd: the keys the robot plays, at each frame's time; the per-sample commands,");
+        const char* abbrev[] = {"LSP", "LSR", "LEY", "LER", "RSP", "RSR", "REY", "RER"};
+        std::string ps = "   trajectory.csv's J_persample, rms / max:";
+        for (int k = 0; k < kNumArmJoints; ++k) {
+            const JointTotals& t = r.totals.joints[static_cast<std::size_t>(k)];
+            ps += (k ? ", " : " ") + std::string(abbrev[k]) + " " +
+                  formatFixed(rms(t.sumsq_command, r.totals.samples) * kDeg, 2) + " / " +
+                  formatFixed(t.max_command * kDeg, 2);
+        }
+        line(ps + ")");
+    }
     line("");
 }
 
@@ -463,9 +499,18 @@ void txtLimbErrors(std::string& b, const RunReport& r) {
          pad("R forearm", 15) + pad("frame", 15));
     for (std::size_t k = 0; k < kLimbStages.size(); ++k) {
         std::string row = left("  " + std::string(kLimbStages[k]), 13);
+        const bool played = r.has_played && k + 1 == kLimbStages.size();
         for (std::size_t l = 0; l < kLimbNames.size(); ++l)
-            row += pad(formatFixed(r.limb.mean_deg[k][l], 2) + " / " + formatFixed(r.limb.p95_deg[k][l], 2), 15);
+            row += played ? pad(formatFixed(r.played.limb_mean_deg[l], 2) + " / " + formatFixed(r.played.limb_p95_deg[l], 2), 15)
+                          : pad(formatFixed(r.limb.mean_deg[k][l], 2) + " / " + formatFixed(r.limb.p95_deg[k][l], 2), 15);
         line(row);
+    }
+    if (r.has_played) {
+        std::string row = left("  persample", 13);
+        for (std::size_t l = 0; l < kLimbNames.size(); ++l)
+            row += pad(formatFixed(r.limb.mean_deg[3][l], 2) + " / " + formatFixed(r.limb.p95_deg[3][l], 2), 15);
+        line(row);
+        line("  (command: the keys the robot plays, at each frame's time; persample: the per-sample commands)");
     }
     line("  (floor: the IK angles clipped to the NAO limits and speed limited, without composition;");
     line("   frame: the mean of the four limbs per frame)");

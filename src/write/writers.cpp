@@ -80,7 +80,8 @@ void WindowText::format(const std::vector<SampleOut>& samples) {
     const std::size_t n = samples.size();
     const bool traj = parts_.trajectory, csv = parts_.commands_csv, json = parts_.commands_json;
     // Without trajectory rows, each row is still formatted there, over the same place.
-    char* const traj0 = traj_.start(traj ? n * 33 * kPerNumber + kNumberRoom : 33 * kPerNumber + kNumberRoom);
+    char* const traj0 = traj_.start(traj ? n * 41 * kPerNumber + kNumberRoom : 41 * kPerNumber + kNumberRoom);
+    const bool played = parts_.played_inline;
     char* t = traj0;
     char* c = csv_.start(csv ? n * 9 * kPerNumber + kNumberRoom : 0);
     char* times = times_.start(json ? n * kPerNumber + kNumberRoom : 0);
@@ -116,7 +117,7 @@ void WindowText::format(const std::vector<SampleOut>& samples) {
                 t = writeNumber(t, s.command(j));
                 len = static_cast<std::size_t>(t - q);
             }
-            *t++ = j + 1 == kNumArmJoints ? '\n' : ',';
+            *t++ = j + 1 == kNumArmJoints && !played ? '\n' : ',';
             if (csv) {
                 *c++ = ',';
                 c = copyNumberText(c, q, len);
@@ -125,6 +126,12 @@ void WindowText::format(const std::vector<SampleOut>& samples) {
                 char*& aj = a[static_cast<std::size_t>(j)];
                 if (i) *aj++ = ',';
                 aj = copyNumberText(aj, q, len);
+            }
+        }
+        if (played) {  // the plain stage plays its per-sample commands: J_played is J_persample
+            for (int j = 0; j < kNumArmJoints; ++j) {
+                t = writeNumber(t, s.command(j));
+                *t++ = j + 1 == kNumArmJoints ? '\n' : ',';
             }
         }
         if (csv) *c++ = '\n';

@@ -20,8 +20,10 @@ for f in wave.csv wave.jsonl wave-angles.csv table2.csv dropouts.csv; do
   for c in commands.csv commands.json; do
     if cmp -s "plain-$name/$c" "$PLAIN/$name/$c"; then pass; else fail "--command-stage plain: $name/$c differs"; fi
   done
-  # trajectory.csv is the composition's whichever stage plays it
-  if cmp -s "plain-$name/trajectory.csv" "safe-$name/trajectory.csv"; then pass; else fail "$name: trajectory.csv depends on the stage"; fi
+  # trajectory.csv's composition (its first 33 columns) is the same whichever stage plays it;
+  # only J_played, what the stage plays, differs
+  if cmp -s <(cut -d, -f1-33 "plain-$name/trajectory.csv") <(cut -d, -f1-33 "safe-$name/trajectory.csv"); then pass
+  else fail "$name: trajectory.csv's composition depends on the stage"; fi
 done
 grep -q '"stage": "safe"' safe-wave/report.json && pass || fail "report.json lacks the safe stage"
 grep -q '"command_stage": {"stage": "plain"}' plain-wave/report.json && pass || fail "report.json lacks the plain stage"

@@ -102,5 +102,5 @@ expect_no_temp .
 # --plots also writes the per-sample limb-direction error that report.html draws
 run "$OBC" fit wave.csv -o plotted -q --preset fidelity --plots
 expect_status 0
-expect_eq "$(head -1 plotted/limb_error.csv)" "time,floor_deg,composed_deg,regulated_deg,command_deg"
+expect_eq "$(head -1 plotted/limb_error.csv)" "time,floor_deg,composed_deg,regulated_deg,persample_deg,command_deg"
 expect_eq "$(wc -l < plotted/limb_error.csv)" 602 "limb_error.csv rows"

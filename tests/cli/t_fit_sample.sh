@@ -4,11 +4,25 @@ expect_status 0
 expect_stdout "wave.csv -> wave.obc/ (601 frames, 4 windows"
 expect_complete_result wave.obc
 expect_no_temp .
-# one trajectory row per input frame, 33 columns
+# one trajectory row per input frame, 41 columns: time, four per joint, then J_played per joint
 expect_eq "$(wc -l < wave.obc/trajectory.csv)" 602 "trajectory rows"
-expect_eq "$(head -1 wave.obc/trajectory.csv | tr ',' '\n' | wc -l)" 33 "trajectory columns"
+expect_eq "$(head -1 wave.obc/trajectory.csv | tr ',' '\n' | wc -l)" 41 "trajectory columns"
 expect_eq "$(head -1 wave.obc/trajectory.csv | cut -d, -f1-5)" \
-  "time,LShoulderPitch_human,LShoulderPitch_composed,LShoulderPitch_regulated,LShoulderPitch_command"
+  "time,LShoulderPitch_human,LShoulderPitch_composed,LShoulderPitch_regulated,LShoulderPitch_persample"
+expect_eq "$(head -1 wave.obc/trajectory.csv | cut -d, -f34,41)" "LShoulderPitch_played,RElbowRoll_played"
+# J_played is commands.csv's keys at each frame's key time (lead-in + tempo x (t - t0)), and
+# report.json's command-stage limb error is theirs at the frames (tests/cli/check_played.py)
+for args in "" "--tempo 2" "--tempo auto" "--preset fidelity" "--command-stage plain" "--command-rate 20 --lead-in 2"; do
+  rm -rf played
+  run "$OBC" fit "$DATA/wave.csv" -o played -q $args
+  expect_status 0
+  run /usr/bin/python3 "$OBC_SOURCE_DIR/tests/cli/check_played.py" played 1e-9 0.05
+  expect_status 0
+done
+# live: trajectory.csv on standard output is the folder's, J_played included
+run bash -c "cat '$DATA/wave.csv' | '$OBC' fit - --stdout trajectory > live.csv"
+expect_status 0
+cmp -s live.csv wave.obc/trajectory.csv && pass || fail "trajectory.csv from standard input differs from the folder's"
 expect_eq "$(head -1 wave.obc/commands.csv)" \
   "time,LShoulderPitch,LShoulderRoll,LElbowYaw,LElbowRoll,RShoulderPitch,RShoulderRoll,RElbowYaw,RElbowRoll"
 # weights: 4 windows x 8 joints

@@ -35,7 +35,7 @@ for row in csv.DictReader(open(f"{d}/trajectory.csv")):
     e = 0.0
     for side in (0, 1):
         h = dirs(*[float(row[J[4 * side + k] + "_human"]) for k in range(4)])
-        c = dirs(*[float(row[J[4 * side + k] + "_command"]) for k in range(4)])
+        c = dirs(*[float(row[J[4 * side + k] + "_played"]) for k in range(4)])
         e += (ang(h[0], c[0]) + ang(h[1], c[1])) / 4
     if e > best[0]:
         best = (e, float(row["time"]))
@@ -98,6 +98,62 @@ assert tb > ta, (ta, tb)
 print("moved:", len(moved), "clock", ta, "->", tb)
 PYEOF
 run "$PY" moved.py early.html late.html out/report.html
+expect_status 0
+# The NAO drawn at the clock's time is the keys at that time: commands.csv interpolated at the
+# key time lead_in_s + tempo_factor * (t - t0), through the forward chain, within a pixel (the
+# clock shows hundredths of a second: the nearest time within them is taken).
+cat > keys_drawn.py <<'PYEOF'
+import csv, json, math, re, sys
+html, d = open(sys.argv[1]).read(), sys.argv[2]
+rep = json.load(open(f"{d}/report.json"))["command_stage"]
+page = open(f"{d}/report.html").read()
+D = json.loads(re.search(r'<script type="application/json" id="mv-data">(.*?)</script>', page, re.S).group(1))
+dm = D["dims"]
+keys = [[float(x) for x in r] for r in list(csv.reader(open(f"{d}/commands.csv")))[1:]]
+t0 = float(next(csv.DictReader(open(f"{d}/trajectory.csv")))["time"])
+def keys_at(tau):
+    lo, hi = 0, len(keys) - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if keys[mid][0] <= tau: lo = mid
+        else: hi = mid
+    u = min(1.0, max(0.0, (tau - keys[lo][0]) / (keys[hi][0] - keys[lo][0])))
+    return [keys[lo][1 + k] * (1 - u) + keys[hi][1 + k] * u for k in range(8)]
+def mul(A, v): return [sum(A[3 * r + c] * v[c] for c in range(3)) for r in range(3)]
+def arm(q, side):
+    cp, sp, cr, sr = math.cos(q[0]), math.sin(q[0]), math.cos(q[1]), math.sin(q[1])
+    cy, sy, ce, se = math.cos(q[2]), math.sin(q[2]), math.cos(q[3]), math.sin(q[3])
+    U = [cp * cr, -cp * sr, sp, sr, cr, 0, -sp * cr, sp * sr, cp]
+    Y = [ce, -se, 0, cy * se, cy * ce, -sy, sy * se, sy * ce, cy]
+    F = [sum(U[3 * r + k] * Y[3 * k + c] for k in range(3)) for r in range(3) for c in range(3)]
+    out = -1 if side else 1
+    sh = [dm[0], out * dm[1], dm[2]]
+    el = [a + b for a, b in zip(sh, mul(U, [dm[3], out * dm[4], dm[5]]))]
+    w = [a + dm[6] * b for a, b in zip(el, [F[0], F[3], F[6]])]
+    return [sh, el, w, [a + b for a, b in zip(w, mul(F, [dm[7], dm[8], dm[9]]))]]
+drawn = {}
+for m in re.finditer(r'id="mv-(front|side)-r-([LR])" points="([^"]*)"', html):
+    drawn[m.group(1) + m.group(2)] = [tuple(map(float, p.split(","))) for p in m.group(3).split()]
+assert len(drawn) == 4, drawn
+clock = float(re.search(r'id="mv-clock">([0-9.]+) s', html).group(1))
+best = 1e9
+for i in range(-60, 61):
+    t = clock + i * 0.0001
+    q = keys_at(rep["lead_in_s"] + rep["tempo_factor"] * (t - t0))
+    worst = 0.0
+    for side in (0, 1):
+        pts = arm(q[4 * side:4 * side + 4], side)
+        for v in ("front", "side"):
+            for (x, y), p in zip(drawn[v + "LR"[side]], pts):
+                ex, ey = 330 + 400 * (p[0] if v == "side" else p[1]), 150 - 400 * p[2]
+                worst = max(worst, abs(ex - x), abs(ey - y))
+    best = min(best, worst)
+print("NAO drawn at", clock, "s against the keys: within", round(best, 3), "px")
+assert best < 1.0, best
+PYEOF
+run "$PY" keys_drawn.py late.html out
+expect_status 0
+run "$PY" keys_drawn.py early.html out
 expect_status 0
 
 # 4. A one-hour result: the view is decimated and says so, the page stays under 5 MB.

@@ -55,7 +55,7 @@ TEST_CASE("trajectory.csv and weights.csv obey the composition, the PI recurrenc
 
     io::CSVReader<5> t(dir + "/trajectory.csv");
     t.read_header(io::ignore_extra_column, "time", "LShoulderPitch_human", "LShoulderPitch_composed",
-                  "LShoulderPitch_regulated", "LShoulderPitch_command");
+                  "LShoulderPitch_regulated", "LShoulderPitch_persample");
     double time, human, composed, regulated, command;
     double t0 = NAN, reg = 0, integral = 0, last_error = 0;
     const double w[5] = {0.25, 0.5, 1, 2, 4};

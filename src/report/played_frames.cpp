@@ -1,0 +1,148 @@
+// The keys at each frame's key time: trajectory.csv's J_played, limb_error.csv's command_deg
+// and the report's command rows of the safe stage.
+#include "obc/played_frames.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "obc/body_model.hpp"
+#include "obc/error.hpp"
+#include "obc/limb_error.hpp"
+#include "obc/limits.hpp"
+#include "obc/numbers.hpp"
+#include "obc/writers.hpp"
+
+namespace obc {
+
+PlayedFrames::PlayedFrames(OutputFile* trajectory, OutputFile* limb_series, bool live)
+    : traj_(trajectory), limb_series_(limb_series), live_(live) {}
+
+void PlayedFrames::window(const WindowText* text, const std::vector<SampleOut>& samples) {
+    std::string_view rows = text ? text->trajectoryRows() : std::string_view();
+    for (const SampleOut& s : samples) {
+        Frame f;
+        if (!rows.empty()) {
+            const std::size_t nl = rows.find('\n');
+            f.row.assign(rows.substr(0, nl));
+            rows.remove_prefix(nl == std::string_view::npos ? rows.size() : nl + 1);
+        }
+        f.human = s.human;
+        f.subject = s.subject;
+        f.target = clipToLimits(s.regulated);
+        frames_.push_back(std::move(f));
+    }
+}
+
+void PlayedFrames::limbRow(std::string_view row) {
+    if (limb_rows_ >= frames_.size())
+        throw Error(ExitCode::software, "a limb_error.csv row without its frame");
+    frames_[limb_rows_++].limb.assign(row);
+}
+
+void PlayedFrames::sampleAt(double key_time_s) {
+    key_times_.push_back(key_time_s);
+    resolve();
+}
+
+void PlayedFrames::command(double time_s, const JointVector& q) {
+    if (have_b_) {
+        ta_ = tb_;
+        qa_ = qb_;
+        have_a_ = true;
+    }
+    tb_ = time_s;
+    qb_ = q;
+    have_b_ = true;
+    resolve();
+}
+
+void PlayedFrames::resolve() {
+    bool wrote = false;
+    // A frame is complete when a key at or after its time exists, and its limb row is there.
+    while (!key_times_.empty() && !frames_.empty() && have_b_ && key_times_.front() <= tb_ &&
+           (!limb_series_ || limb_rows_ > 0)) {
+        const double tau = key_times_.front();
+        JointVector q = qb_;
+        if (have_a_ && tb_ > ta_) q = qa_ + (qb_ - qa_) * ((tau - ta_) / (tb_ - ta_));
+        complete(frames_.front(), q);
+        frames_.pop_front();
+        key_times_.pop_front();
+        if (limb_series_) --limb_rows_;
+        wrote = true;
+    }
+    if (wrote && live_) {
+        if (traj_) traj_->flush();
+        if (limb_series_) limb_series_->flush();
+    }
+}
+
+void PlayedFrames::complete(Frame& f, const JointVector& q) {
+    if (!q.allFinite()) nonFiniteResult("a played command", q.sum());
+    if (traj_) {
+        std::string& b = traj_->buf();
+        b += f.row;
+        for (int j = 0; j < kNumArmJoints; ++j) {
+            b += ',';
+            appendNumber(b, q(j));
+        }
+        b += '\n';
+        if (!live_) traj_->maybeFlush();
+    }
+    for (int j = 0; j < kNumArmJoints; ++j) {
+        const auto ju = static_cast<std::size_t>(j);
+        const double e = q(j) - f.human(j);
+        sumsq_[ju] += e * e;
+        max_[ju] = std::max(max_[ju], std::abs(e));
+    }
+    // against the subject, as every stage of the limb-direction table
+    const std::array<Vec3, 4> subject = naoLimbDirections(f.subject);
+    const std::array<Vec3, 4> played = naoLimbDirections(q);
+    const LimbErrors e = q == f.subject ? LimbErrors{} : limbErrorsBetween(subject, played);
+    for (std::size_t l = 0; l < 4; ++l) limb_[l].add(e.deg[l]);
+    limb_[4].add(e.meanDeg());
+    if (limb_series_) {
+        std::string& b = limb_series_->buf();
+        b += f.limb;
+        b += ',';
+        appendNumber(b, e.meanDeg());
+        b += '\n';
+        if (!live_) limb_series_->maybeFlush();
+    }
+    // against the human angles, as the command stage's block: the target and the keys
+    const std::array<Vec3, 4> human = naoLimbDirections(f.human);
+    const LimbErrors et = limbErrorsBetween(human, naoLimbDirections(f.target));
+    const LimbErrors ec = limbErrorsBetween(human, played);
+    for (std::size_t l = 0; l < 4; ++l) {
+        target_sum_[l] += et.deg[l];
+        command_sum_[l] += ec.deg[l];
+    }
+    ++samples_;
+}
+
+void PlayedFrames::finish() {
+    resolve();
+    if (!frames_.empty() || !key_times_.empty())
+        throw Error(ExitCode::software, "internal error: " + std::to_string(frames_.size()) +
+                                            " frames without the keys they are played at");
+    if (traj_) traj_->maybeFlush();
+    if (limb_series_) limb_series_->maybeFlush();
+}
+
+PlayedSummary PlayedFrames::summary() const {
+    PlayedSummary s;
+    s.samples = samples_;
+    s.sumsq = sumsq_;
+    s.max = max_;
+    for (std::size_t l = 0; l < 5; ++l) {
+        s.limb_mean_deg[l] = limb_[l].mean();
+        s.limb_p95_deg[l] = limb_[l].quantile(0.95);
+    }
+    if (samples_ > 0)
+        for (std::size_t l = 0; l < 4; ++l) {
+            s.target_deg[l] = target_sum_[l] / static_cast<double>(samples_);
+            s.command_deg[l] = command_sum_[l] / static_cast<double>(samples_);
+        }
+    return s;
+}
+
+}  // namespace obc

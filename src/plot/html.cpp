@@ -93,7 +93,9 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
                (r.warnings.size() == 1 ? " warning" : " warnings");
     o += esc(sub.empty() ? std::string("NAO arm joint angles composed from motion primitives")
                          : sub);
-    o += "</p>\n<nav><a href=\"#summary\">Run</a><a href=\"#errors\">Errors</a>" +
+    o += "</p>\n<nav><a href=\"#summary\">Run</a>" +
+         std::string(r.command_stage.empty() ? "" : "<a href=\"#command-stage\">Command stage</a>") +
+         "<a href=\"#errors\">Errors</a>" +
          std::string(motion_html.empty() ? "" : "<a href=\"#motion\">Motion</a>") +
          "<a href=\"#plots\">Trajectories</a>"
          "<a href=\"#weights\">Weights</a><a href=\"#warnings\">Warnings</a></nav>\n</header>\n";
@@ -102,6 +104,18 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
     kvTable(o, "Input", r.run);
     kvTable(o, "Settings", r.settings);
     o += "</div>\n</section>\n";
+
+    // What the robot is given: the command stage.
+    if (!r.command_stage.empty()) {
+        o += "<section id=\"command-stage\">\n<h2>Command stage</h2>\n";
+        o += "<p class=\"explain\">What the robot plays (commands.json's keys, commands.csv). The "
+             "command rows of this page, the NAO of the motion view and the command curves are these "
+             "keys at each frame's time (trajectory.csv's J_played); the per-sample commands "
+             "(J_persample) are what the composition would give without the stage.</p>\n";
+        o += "<div class=\"cols\">\n";
+        kvTable(o, "Command stage", r.command_stage);
+        o += "</div>\n</section>\n";
+    }
 
     // Per-joint errors.
     o += "<section id=\"errors\">\n<h2>Error per joint</h2>\n";

@@ -330,7 +330,13 @@ std::optional<JointPlot> readLimbErrors(const std::string& path, int buckets,
     auto in = openResultFile(path);
     LineReader lines(*in);
     const std::vector<std::string> header = readHeader(lines, in->name());
-    const auto& names = columns::kLimbErrors;
+    // With the safe stage the keys' error (command_deg) is drawn beside the per-sample
+    // commands' (persample_deg), in place of the composed curve.
+    const bool safe = columnOf(header, columns::kPersampleDeg) >= 0;
+    const std::array<std::string_view, 4> names =
+        safe ? std::array<std::string_view, 4>{columns::kLimbErrors[0], columns::kLimbErrors[2], columns::kPersampleDeg,
+                                               columns::kLimbErrors[3]}
+             : columns::kLimbErrors;
     const int c_time = columnOf(header, columns::kTime);
     int col[kNumCurves];
     for (int c = 0; c < kNumCurves; ++c) col[c] = columnOf(header, names[static_cast<std::size_t>(c)]);
@@ -355,7 +361,8 @@ std::optional<JointPlot> readLimbErrors(const std::string& path, int buckets,
     p.t_max = dec.samples() ? dec.tMax() : kNaN;
     p.samples = dec.samples();
     p.decimated = !dec.exact();
-    p.labels = {"floor", "composed", "PI regulated", "command"};
+    p.labels = safe ? std::array<std::string, 4>{"floor", "PI regulated", "per-sample command", "command (the keys)"}
+                    : std::array<std::string, 4>{"floor", "composed", "PI regulated", "command"};
     p.y_label = "error [deg]";
     for (int c = 0; c < kNumCurves; ++c) {
         p.present[static_cast<std::size_t>(c)] = col[c] >= 0;
@@ -555,6 +562,27 @@ void readRunRows(const json& doc, const json& in, ReportData& r) {
 
 }
 
+// Settings that do not apply say so rather than 0 or none; the speed limit says what it limits.
+void notUsed(const json& st, ReportData& r) {
+    for (const char* key : {"frequencies_rad_s", "rate_hz", "speed_limit"}) {
+        const json* v = member(st, key);
+        if (!v) continue;
+        std::string want = labelOf(key);
+        for (const SettingSpec& s : pipelineSettings())
+            if (s.label != nullptr && s.json_key != nullptr && std::string(s.json_key) == key) want = s.label;
+        for (auto& [label, text] : r.settings) {
+            if (label != want) continue;
+            const std::string k = key;
+            if (k == "frequencies_rad_s" && v->is_array() && v->empty())
+                text = "not used (the primitives are not the thesis' cosines)";
+            else if (k == "rate_hz" && v->is_number() && v->get<double>() == 0.0)
+                text = "not used (the input's own timestamps)";
+            else if (k == "speed_limit")
+                label += " (per-sample commands, J_persample)";
+        }
+    }
+}
+
 // The settings rows, and the window length and frequencies the pictures need.
 void readSettingsRows(const json& st, bool have_settings, ReportData& r) {
     // The settings with a label in their table (options.hpp), in its order, then the others.
@@ -568,10 +596,89 @@ void readSettingsRows(const json& st, bool have_settings, ReportData& r) {
     for (auto it = st.begin(); it != st.end(); ++it)
         if (!known_st.count(it.key()))
             r.settings.emplace_back(labelOf(it.key()), display(it.value()));
+    notUsed(st, r);
     r.window_s = getNum(st, "window_s");
     if (const json* fr = member(st, "frequencies_rad_s"); fr && fr->is_array())
         for (const auto& e : *fr) r.frequencies.push_back(e.is_number() ? e.get<double>() : kNaN);
 
+}
+
+// The command stage's rows: its settings and what each limit changed.
+void readCommandStage(const json& doc, ReportData& r) {
+    const json* pc = member(doc, "command_stage");
+    if (!pc || !pc->is_object()) return;
+    const json& c = *pc;
+    const std::string stage = getStr(c, "stage");
+    auto& rows = r.command_stage;
+    const std::string not_used = "not used";
+    if (stage != "safe") {
+        rows.emplace_back("Stage", stage.empty() ? "not given" : stage + ": the per-sample clipped and speed-limited "
+                                                                      "commands at the input's times (J_persample)");
+        for (const char* k : {"Posture", "Acceleration limit", "Tempo", "Self-collision"})
+            rows.emplace_back(k, not_used + " (--command-stage " + stage + ")");
+        return;
+    }
+    r.safe_stage = true;
+    auto num = [&](const char* key, int digits = 6) {
+        const json* v = member(c, key);
+        return v ? display(*v) : std::string("not given") + (digits ? "" : "");
+    };
+    rows.emplace_back("Stage", "safe: keys on a grid from and back to the posture, within the limits");
+    rows.emplace_back("Posture", num("posture"));
+    rows.emplace_back("Key rate", num("rate_hz") + " Hz (a key every " + num("time_step_s") + " s)");
+    rows.emplace_back("Speed limit", num("speed_limit") + " (every key, lead-in and lead-out included)");
+    rows.emplace_back("Acceleration limit", num("accel_limit_rad_s2") + " rad/s² (every key)");
+    const std::string tempo = getStr(c, "tempo");
+    rows.emplace_back("Tempo", tempo == "auto" ? "auto: factor " + num("tempo_factor") + " (target speed / limit " +
+                                                     num("tempo_speed_ratio") + ", acceleration / limit " +
+                                                     num("tempo_accel_ratio") + ")"
+                                               : "factor " + num("tempo_factor") + " (given; auto's ratios not used)");
+    rows.emplace_back("Lead-in", num("lead_in_s") + " s (the time of the capture's first key)");
+    rows.emplace_back("Lead-out", num("lead_out_s") + " s");
+    rows.emplace_back("Keys", num("keys") + " (" + num("capture_keys") + " of the capture), " + num("duration_s") +
+                                  " s, " + num("chunks") + " chunks");
+    if (const json* p = member(c, "pauses_shortened"); p && p->is_number() && p->get<double>() > 0)
+        rows.emplace_back("Pauses shortened", display(*p));
+    auto perJoint = [&](const char* key) {
+        std::string s;
+        long long total = 0;
+        if (const json* js = member(c, "joints"); js && js->is_array())
+            for (const auto& j : *js) {
+                const double v = getNum(j, key);
+                if (std::isfinite(v) && v > 0) {
+                    s += (s.empty() ? "" : ", ") + getStr(j, "name") + " " + display(*member(j, key));
+                    total += static_cast<long long>(v);
+                }
+            }
+        return std::to_string(total) + (s.empty() ? "" : ": " + s);
+    };
+    rows.emplace_back("Keys the speed limit changed", perJoint("speed_limited"));
+    rows.emplace_back("Keys the acceleration limit changed", perJoint("accel_limited"));
+    rows.emplace_back("ElbowYaw held (straight elbow)", num("elbow_yaw_guarded_keys") + " keys");
+    const std::string sc = getStr(c, "self_collision");
+    rows.emplace_back("Self-collision", sc.empty() ? "not given" : sc);
+    if (sc == "off") {
+        rows.emplace_back("Collisions and repairs", not_used + " (--self-collision off)");
+    } else {
+        rows.emplace_back("Collisions and repairs",
+                          num("keys_repaired") + " targets repaired (" + num("repairs_failed") + " failed), " +
+                              num("keys_steered") + " keys steered out, " + num("keys_colliding") +
+                              " keys in collision; smallest distance " +
+                              (std::isfinite(getNum(c, "min_distance_m"))
+                                   ? fixed(getNum(c, "min_distance_m") * 1000.0, 1) + " mm"
+                                   : std::string("not given")));
+        if (const json* col = member(c, "colliding"); col && col->is_array() && !col->empty()) {
+            std::string s;
+            for (const auto& k : *col)
+                s += (s.empty() ? "" : "; ") + std::string("key ") + display(*member(k, "key")) + " at " +
+                     fixed(getNum(k, "time_s"), 2) + " s: " + getStr(k, "pair");
+            rows.emplace_back("Keys in collision", s);
+        }
+    }
+    if (const json* l = member(c, "limb_error_deg"); l && l->is_object())
+        rows.emplace_back("Limb-direction error (frames)", "target " + fixed(getNum(*l, "target"), 2) +
+                                                             " deg, the keys " + fixed(getNum(*l, "command"), 2) +
+                                                             " deg: the limits cost " + fixed(getNum(*l, "cost"), 2));
 }
 
 // Joints: limits and errors; the built-in NAO table where the report lacks a joint's limits.
@@ -598,7 +705,8 @@ void readJoints(const json& doc, ReportData& r) {
                     jr.max_err_rad[c] = getNum(*e, "max_rad");
                 }
                 if (const json* b = member(j, "boundary_jump_rad"))
-                    jr.jump_rad[c] = getNum(*b, kinds[c]);
+                    // the command's jump is the per-sample commands' (named so with the safe stage)
+                    jr.jump_rad[c] = getNum(*b, c == 2 && member(*b, "persample") ? "persample" : kinds[c]);
             }
             jr.clipped = getNum(j, "clipped");
             jr.speed_limited = getNum(j, "speed_limited");
@@ -666,6 +774,7 @@ ReportData readReport(const std::string& path, int max_windows) {
     readRunRows(doc, in, r);
     readSettingsRows(st, pset != nullptr, r);
     readJoints(doc, r);
+    readCommandStage(doc, r);
     readLists(doc, warnings_seen, r);
     return r;
 }

@@ -27,6 +27,10 @@ struct ReportData {
     std::string version, input_path, format;
     std::vector<std::pair<std::string, std::string>> run;       ///< display rows: label, text
     std::vector<std::pair<std::string, std::string>> settings;  ///< display rows
+    /// report.json's command_stage: what the robot is given, display rows ("not used" where a
+    /// setting does not apply); empty when the report has none
+    std::vector<std::pair<std::string, std::string>> command_stage;
+    bool safe_stage = false;
     std::array<JointReport, 8> joints;
     std::vector<std::pair<double, double>> windows;  ///< solved windows [start, end], elapsed
     std::vector<std::pair<double, double>> empty;    ///< spans of empty windows, elapsed

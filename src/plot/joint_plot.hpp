@@ -13,6 +13,7 @@
 #include "format.hpp"
 #include "obc/plot.hpp"
 #include "obc/result_columns.hpp"
+#include "obc/speed_limit.hpp"
 
 namespace obc::plot {
 
@@ -57,5 +58,15 @@ std::array<JointPlot, 8> readTrajectory(const std::string& path, int buckets,
 /// scale, drawn in degrees); no value when the file is absent.
 std::optional<JointPlot> readLimbErrors(const std::string& path, int buckets,
                                         std::optional<std::pair<double, double>> range);
+
+/// The same plot computed from trajectory.csv, for a result without limb_error.csv (obc plot
+/// of a result fitted without --plots): the subject's directions are J_human's (equal to
+/// the run's but where --ik-continuity eased them), the floor J_human clipped and speed
+/// limited at `speed_limit`'s table speeds; with `safe` the curves are those of the safe
+/// stage's limb_error.csv (floor, regulated, persample, command), otherwise the plain one's.
+/// No value when trajectory.csv is absent or lacks the columns.
+std::optional<JointPlot> limbErrorsFromTrajectory(const std::string& path, int buckets,
+                                                  std::optional<std::pair<double, double>> range,
+                                                  SpeedLimit speed_limit, bool safe);
 
 }  // namespace obc::plot

@@ -10,8 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "joint_plot.hpp"
+#include "obc/body_model.hpp"
 #include "obc/error.hpp"
 #include "obc/input.hpp"
+#include "obc/limb_error.hpp"
 #include "obc/joints.hpp"
 #include "obc/limits.hpp"
 #include "obc/numbers.hpp"
@@ -453,6 +455,66 @@ std::array<JointPlot, 8> readTrajectory(const std::string& path, int buckets,
     return plots;
 }
 
+std::optional<JointPlot> limbErrorsFromTrajectory(const std::string& path, int buckets,
+                                                  std::optional<std::pair<double, double>> range,
+                                                  SpeedLimit speed_limit, bool safe) {
+    if (!regularResultFile(path)) return std::nullopt;
+    auto in = openResultFile(path);
+    LineReader lines(*in);
+    const std::vector<std::string> header = readHeader(lines, in->name());
+    const int c_time = columnOf(header, columns::kTime);
+    // per joint: human, composed, regulated, persample, played (J_command in 0.1.0)
+    std::array<std::array<int, 5>, 8> col{};
+    for (std::size_t j = 0; j < 8; ++j) {
+        for (std::size_t c = 0; c < 4; ++c) col[j][c] = columnOf(header, columns::trajectory(j, c));
+        col[j][4] = columnOf(header, columns::played(j));
+        if (col[j][4] < 0) col[j][4] = columnOf(header, std::string(kArmJointNames[j]) + "_command");
+        if (col[j][3] < 0) col[j][3] = col[j][4];
+        for (int c : col[j])
+            if (c < 0) return std::nullopt;
+    }
+    if (c_time < 0) return std::nullopt;
+    SpeedLimiter floor_limiter(maxSpeeds(speed_limit));
+    Decimator dec(buckets, kNumCurves, range);
+    std::vector<std::string_view> f;
+    while (nextRow(lines, in->name(), header.size(), f)) {
+        const auto field = [&](int c) {
+            return numberField(in->name(), lines.lineNumber(), f[static_cast<std::size_t>(c)],
+                               header[static_cast<std::size_t>(c)]);
+        };
+        const double t = field(c_time);
+        if (!std::isfinite(t)) continue;
+        std::array<JointVector, 5> q;
+        for (std::size_t j = 0; j < 8; ++j)
+            for (std::size_t c = 0; c < 5; ++c) q[c](static_cast<int>(j)) = field(col[j][c]);
+        const JointVector floor = floor_limiter.step(t, clipToLimits(q[0]));
+        const std::array<Vec3, 4> subject = naoLimbDirections(q[0]);
+        auto err = [&](const JointVector& v) {
+            return v == q[0] ? 0.0 : limbErrorsBetween(subject, naoLimbDirections(v)).meanDeg();
+        };
+        double values[kNumCurves];
+        const std::array<const JointVector*, 4> stage =
+            safe ? std::array<const JointVector*, 4>{&floor, &q[2], &q[3], &q[4]}
+                 : std::array<const JointVector*, 4>{&floor, &q[1], &q[2], &q[4]};
+        for (std::size_t k = 0; k < 4; ++k) values[k] = err(*stage[k]) / kDegPerRad;
+        dec.add(t, values);
+    }
+    JointPlot p;
+    p.joint = "Limb-direction error";
+    p.t_min = dec.samples() ? dec.tMin() : kNaN;
+    p.t_max = dec.samples() ? dec.tMax() : kNaN;
+    p.samples = dec.samples();
+    p.decimated = !dec.exact();
+    p.labels = safe ? std::array<std::string, 4>{"floor", "PI regulated", "per-sample command", "command (the keys)"}
+                    : std::array<std::string, 4>{"floor", "composed", "PI regulated", "command"};
+    p.y_label = "error [deg]";
+    for (int c = 0; c < kNumCurves; ++c) {
+        p.present[static_cast<std::size_t>(c)] = true;
+        p.curves[static_cast<std::size_t>(c)] = dec.points(c);
+    }
+    return p;
+}
+
 namespace {
 
 constexpr int kMaxWarningsRead = 1000;
@@ -598,6 +660,7 @@ void readSettingsRows(const json& st, bool have_settings, ReportData& r) {
             r.settings.emplace_back(labelOf(it.key()), display(it.value()));
     notUsed(st, r);
     r.window_s = getNum(st, "window_s");
+    r.speed_limit = getStr(st, "speed_limit");
     if (const json* fr = member(st, "frequencies_rad_s"); fr && fr->is_array())
         for (const auto& e : *fr) r.frequencies.push_back(e.is_number() ? e.get<double>() : kNaN);
 

@@ -31,6 +31,7 @@ struct ReportData {
     /// setting does not apply); empty when the report has none
     std::vector<std::pair<std::string, std::string>> command_stage;
     bool safe_stage = false;
+    std::string speed_limit;  ///< settings.speed_limit: the floor's (and J_persample's) limit
     std::array<JointReport, 8> joints;
     std::vector<std::pair<double, double>> windows;  ///< solved windows [start, end], elapsed
     std::vector<std::pair<double, double>> empty;    ///< spans of empty windows, elapsed

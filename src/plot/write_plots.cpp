@@ -167,8 +167,14 @@ Pictures drawPictures(const std::string& result_dir, const PlotOptions& options)
     }
     std::string heat = weightsSvg(weights, report.frequencies, options);
     std::string limb_svg;
-    if (std::optional<JointPlot> limb =
-            readLimbErrors(join(result_dir, "limb_error.csv"), plotAreaWidth(options), range)) {
+    std::optional<JointPlot> limb = readLimbErrors(join(result_dir, "limb_error.csv"), plotAreaWidth(options), range);
+    if (!limb)  // a result fitted without --plots: the same plot from trajectory.csv
+        limb = limbErrorsFromTrajectory(join(result_dir, "trajectory.csv"), plotAreaWidth(options), range,
+                                        report.speed_limit == "noload" ? SpeedLimit::noload
+                                        : report.speed_limit == "off"  ? SpeedLimit::off
+                                                                       : SpeedLimit::nominal,
+                                        report.safe_stage);
+    if (limb) {
         marks.onto(*limb);
         limb_svg = jointSvg(*limb, options);
     }

@@ -49,3 +49,17 @@ run "$OBC" fit "$DATA/wave.csv" --self-collision off --tempo auto --plots -o off
 expect_status 0
 has off/report.html '<th>Collisions and repairs</th><td>not used (--self-collision off)</td>' \
   '<th>Tempo</th><td>auto: factor '
+# obc plot draws the same page as --plots, the limb-direction section included (without
+# limb_error.csv it computes the plot from trajectory.csv)
+for args in "" "--command-stage plain" "--preset fidelity"; do
+  rm -rf pa pb
+  run "$OBC" fit "$DATA/wave.csv" $args --plots -o pa -q
+  expect_status 0
+  run "$OBC" fit "$DATA/wave.csv" $args -o pb -q
+  expect_status 0
+  run "$OBC" plot pb
+  expect_status 0
+  cmp -s pa/report.html pb/report.html && pass || fail "obc plot's report.html differs from --plots' [$args]"
+  cmp -s pa/plots/limb_error.svg pb/plots/limb_error.svg && pass || fail "obc plot's limb_error.svg differs [$args]"
+  grep -qF '<section id="limb-error">' pb/report.html && pass || fail "obc plot's page lacks the limb-direction section"
+done

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdio>
 #include <deque>
 #include <string>
 #include <string_view>
@@ -36,11 +37,16 @@ struct PlayedSummary {
 /// Fed, in order: each window's rows and samples (window()), the frame's limb_error.csv row
 /// without the played column (limbRow()), each frame's key time (the command stage's
 /// SampleKeyTimes) and every key (a CommandListener). A frame is complete once a key at or
-/// after its key time exists; finish() after the lead-out finds every frame complete.
+/// after its key time exists; finish() after the lead-out finds every frame complete. Frames
+/// that wait long (with --tempo auto, the whole capture) go to a temporary file, so memory
+/// stays bounded.
 class PlayedFrames final : public CommandListener, public SampleKeyTimes {
 public:
     /// `trajectory` and `limb_series` may be null; `live` flushes them as frames complete.
     PlayedFrames(OutputFile* trajectory, OutputFile* limb_series, bool live);
+    ~PlayedFrames() override;
+    PlayedFrames(const PlayedFrames&) = delete;
+    PlayedFrames& operator=(const PlayedFrames&) = delete;
     void window(const WindowText* text, const std::vector<SampleOut>& samples);
     void limbRow(std::string_view row);
     void sampleAt(double key_time_s) override;
@@ -55,12 +61,22 @@ private:
     };
     void resolve();
     void complete(Frame& f, const JointVector& q);
+    /// The oldest frame waiting (with its limb row when there is a series), or null.
+    Frame* oldest();
+    void popOldest();
+    /// The newest frames, all with their limb rows, to the temporary file; and back.
+    void spill();
+    void refill();
 
     OutputFile* traj_;
     OutputFile* limb_series_;
     bool live_;
-    std::deque<Frame> frames_;
-    std::size_t limb_rows_ = 0;  ///< frames_ entries from the front that have their limb row
+    // Waiting frames, oldest first: head_, then the temporary file's, then tail_ (the newest).
+    std::deque<Frame> head_, tail_;
+    std::size_t limb_rows_ = 0;  ///< tail_ entries from the front that have their limb row
+    std::FILE* spool_ = nullptr;
+    long long spooled_ = 0;      ///< frames in the file not read back yet
+    long read_at_ = 0, write_at_ = 0;
     std::deque<double> key_times_;
     bool have_a_ = false, have_b_ = false;
     double ta_ = 0.0, tb_ = 0.0;

@@ -3,7 +3,10 @@
 #include "obc/played_frames.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "obc/body_model.hpp"
 #include "obc/error.hpp"
@@ -17,7 +20,25 @@ namespace obc {
 PlayedFrames::PlayedFrames(OutputFile* trajectory, OutputFile* limb_series, bool live)
     : traj_(trajectory), limb_series_(limb_series), live_(live) {}
 
+PlayedFrames::~PlayedFrames() {
+    if (spool_) std::fclose(spool_);
+}
+
+namespace {
+/// More waiting frames than this (about 6 MB) go to the temporary file.
+constexpr std::size_t kMaxHeldFrames = 8192;
+constexpr std::size_t kRefillFrames = 1024;
+constexpr int kFrameDoubles = 3 * kNumArmJoints;
+
+[[noreturn]] void spoolFailed(const char* what) {
+    throw Error(ExitCode::io, std::string("cannot ") + what + " a temporary file of the frames waiting for their keys: " +
+                                  std::strerror(errno));
+}
+}  // namespace
+
 void PlayedFrames::window(const WindowText* text, const std::vector<SampleOut>& samples) {
+    // The frames before this window's all have their limb rows now: they may be spilled.
+    if (tail_.size() >= kMaxHeldFrames && (!limb_series_ || limb_rows_ == tail_.size())) spill();
     std::string_view rows = text ? text->trajectoryRows() : std::string_view();
     for (const SampleOut& s : samples) {
         Frame f;
@@ -29,14 +50,73 @@ void PlayedFrames::window(const WindowText* text, const std::vector<SampleOut>& 
         f.human = s.human;
         f.subject = s.subject;
         f.target = clipToLimits(s.regulated);
-        frames_.push_back(std::move(f));
+        tail_.push_back(std::move(f));
     }
 }
 
 void PlayedFrames::limbRow(std::string_view row) {
-    if (limb_rows_ >= frames_.size())
+    if (limb_rows_ >= tail_.size())
         throw Error(ExitCode::software, "a limb_error.csv row without its frame");
-    frames_[limb_rows_++].limb.assign(row);
+    tail_[limb_rows_++].limb.assign(row);
+}
+
+void PlayedFrames::spill() {
+    if (!spool_ && !(spool_ = std::tmpfile())) spoolFailed("create");
+    if (std::fseek(spool_, write_at_, SEEK_SET) != 0) spoolFailed("write");
+    for (const Frame& f : tail_) {
+        const std::uint32_t n[2] = {static_cast<std::uint32_t>(f.row.size()), static_cast<std::uint32_t>(f.limb.size())};
+        double q[kFrameDoubles];
+        for (int j = 0; j < kNumArmJoints; ++j) {
+            q[j] = f.human(j);
+            q[kNumArmJoints + j] = f.subject(j);
+            q[2 * kNumArmJoints + j] = f.target(j);
+        }
+        if (std::fwrite(n, sizeof n, 1, spool_) != 1 || std::fwrite(f.row.data(), 1, n[0], spool_) != n[0] ||
+            std::fwrite(f.limb.data(), 1, n[1], spool_) != n[1] || std::fwrite(q, sizeof q, 1, spool_) != 1)
+            spoolFailed("write");
+    }
+    write_at_ = std::ftell(spool_);
+    spooled_ += static_cast<long long>(tail_.size());
+    tail_.clear();
+    limb_rows_ = 0;
+}
+
+void PlayedFrames::refill() {
+    if (std::fseek(spool_, read_at_, SEEK_SET) != 0) spoolFailed("read back");
+    for (std::size_t i = 0; i < kRefillFrames && spooled_ > 0; ++i, --spooled_) {
+        Frame f;
+        std::uint32_t n[2];
+        double q[kFrameDoubles];
+        if (std::fread(n, sizeof n, 1, spool_) != 1) spoolFailed("read back");
+        f.row.resize(n[0]);
+        f.limb.resize(n[1]);
+        if (std::fread(f.row.data(), 1, n[0], spool_) != n[0] || std::fread(f.limb.data(), 1, n[1], spool_) != n[1] ||
+            std::fread(q, sizeof q, 1, spool_) != 1)
+            spoolFailed("read back");
+        for (int j = 0; j < kNumArmJoints; ++j) {
+            f.human(j) = q[j];
+            f.subject(j) = q[kNumArmJoints + j];
+            f.target(j) = q[2 * kNumArmJoints + j];
+        }
+        head_.push_back(std::move(f));
+    }
+    read_at_ = std::ftell(spool_);
+}
+
+PlayedFrames::Frame* PlayedFrames::oldest() {
+    if (head_.empty() && spooled_ > 0) refill();
+    if (!head_.empty()) return &head_.front();
+    if (!tail_.empty() && (!limb_series_ || limb_rows_ > 0)) return &tail_.front();
+    return nullptr;
+}
+
+void PlayedFrames::popOldest() {
+    if (!head_.empty()) {
+        head_.pop_front();
+        return;
+    }
+    tail_.pop_front();
+    if (limb_series_) --limb_rows_;
 }
 
 void PlayedFrames::sampleAt(double key_time_s) {
@@ -59,15 +139,15 @@ void PlayedFrames::command(double time_s, const JointVector& q) {
 void PlayedFrames::resolve() {
     bool wrote = false;
     // A frame is complete when a key at or after its time exists, and its limb row is there.
-    while (!key_times_.empty() && !frames_.empty() && have_b_ && key_times_.front() <= tb_ &&
-           (!limb_series_ || limb_rows_ > 0)) {
+    while (!key_times_.empty() && have_b_ && key_times_.front() <= tb_) {
+        Frame* f = oldest();
+        if (!f) break;
         const double tau = key_times_.front();
         JointVector q = qb_;
         if (have_a_ && tb_ > ta_) q = qa_ + (qb_ - qa_) * ((tau - ta_) / (tb_ - ta_));
-        complete(frames_.front(), q);
-        frames_.pop_front();
+        complete(*f, q);
+        popOldest();
         key_times_.pop_front();
-        if (limb_series_) --limb_rows_;
         wrote = true;
     }
     if (wrote && live_) {
@@ -121,8 +201,9 @@ void PlayedFrames::complete(Frame& f, const JointVector& q) {
 
 void PlayedFrames::finish() {
     resolve();
-    if (!frames_.empty() || !key_times_.empty())
-        throw Error(ExitCode::software, "internal error: " + std::to_string(frames_.size()) +
+    if (!head_.empty() || !tail_.empty() || spooled_ > 0 || !key_times_.empty())
+        throw Error(ExitCode::software, "internal error: " +
+                                            std::to_string(head_.size() + tail_.size() + static_cast<std::size_t>(spooled_)) +
                                             " frames without the keys they are played at");
     if (traj_) traj_->maybeFlush();
     if (limb_series_) limb_series_->maybeFlush();

@@ -19,6 +19,15 @@ for args in "" "--tempo 2" "--tempo auto" "--preset fidelity" "--command-stage p
   run /usr/bin/python3 "$OBC_SOURCE_DIR/tests/cli/check_played.py" played 1e-9 0.05
   expect_status 0
 done
+# --tempo auto keys the capture at its end: its frames wait in a temporary file (more than
+# 8192 here) and come back in order, limb_error.csv's rows with them
+run "$OBC" synth --duration 320 -o long.csv
+expect_status 0
+run "$OBC" fit long.csv -o long-auto -q --tempo auto --plots
+expect_status 0
+run /usr/bin/python3 "$OBC_SOURCE_DIR/tests/cli/check_played.py" long-auto 1e-9 0.05
+expect_status 0
+expect_eq "$(cut -d, -f1 long-auto/limb_error.csv | cmp - <(cut -d, -f1 long-auto/trajectory.csv) && echo same)" same "limb_error.csv's times"
 # live: trajectory.csv on standard output is the folder's, J_played included
 run bash -c "cat '$DATA/wave.csv' | '$OBC' fit - --stdout trajectory > live.csv"
 expect_status 0

@@ -189,9 +189,10 @@ void PlayedFrames::complete(Frame& f, const JointVector& q) {
         if (!live_) limb_series_->maybeFlush();
     }
     // against the human angles, as the command stage's block: the target and the keys
-    const std::array<Vec3, 4> human = naoLimbDirections(f.human);
-    const LimbErrors et = limbErrorsBetween(human, naoLimbDirections(f.target));
-    const LimbErrors ec = limbErrorsBetween(human, played);
+    // (the human angles are the subject's without --ik-continuity; the keys often the target)
+    const std::array<Vec3, 4> human = f.human == f.subject ? subject : naoLimbDirections(f.human);
+    const LimbErrors ec = f.human == f.subject ? e : limbErrorsBetween(human, played);
+    const LimbErrors et = f.target == q ? ec : limbErrorsBetween(human, naoLimbDirections(f.target));
     for (std::size_t l = 0; l < 4; ++l) {
         target_sum_[l] += et.deg[l];
         command_sum_[l] += ec.deg[l];

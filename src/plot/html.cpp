@@ -124,7 +124,12 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
         "angle, in degrees: RMS and largest error, and jump, the largest step at a window boundary "
         "(the PI regulator smooths away the jumps of the composed trajectory: Figure 15 of the "
         "thesis). Clipped and speed-limited: samples the NAO limits held "
-        "back. Cost: the sum of squared errors of the composed trajectory.</p>\n";
+        "back. Cost: the sum of squared errors of the composed trajectory." +
+        std::string(r.safe_stage ? " Command: what the robot plays, the command stage's keys at each frame's "
+                                   "time (trajectory.csv's J_played); its jump is the per-sample commands' "
+                                   "(J_persample)."
+                                 : "") +
+        "</p>\n";
     o += "<table class=\"errors\">\n<tr><th rowspan=\"2\">joint</th><th rowspan=\"2\" "
          "class=\"num\">NAO range [deg]</th>"
          "<th colspan=\"3\">composed</th><th colspan=\"3\">PI regulated</th><th "

@@ -85,7 +85,8 @@ run "$OBC" plot blocked
 expect_status 73
 expect_no_path blocked/report.html
 
-# 4. Render in headless Chromium and look at the screenshot.
+# 4. Render in headless Chromium and look at the screenshot (tall enough for the plots below
+# the run, the command stage and the error table).
 CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
 if [ -z "$CHROMIUM" ]; then
   echo "SKIP: chromium is not installed (Debian package 'chromium'): report.html was not rendered"
@@ -95,7 +96,7 @@ fi
 profile=$(mktemp -d)
 run timeout 180 "$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-background-networking \
   --disable-component-update --disable-sync --no-first-run --disable-dev-shm-usage --hide-scrollbars \
-  --user-data-dir="$profile" --screenshot="$PWD/shot.png" --window-size=1200,3200 \
+  --user-data-dir="$profile" --screenshot="$PWD/shot.png" --window-size=1200,4000 \
   "file://$PWD/out/report.html"
 rm -rf "$profile"
 expect_status 0

@@ -119,6 +119,16 @@ def keys_at(tau):
         else: hi = mid
     u = min(1.0, max(0.0, (tau - keys[lo][0]) / (keys[hi][0] - keys[lo][0])))
     return [keys[lo][1 + k] * (1 - u) + keys[hi][1 + k] * u for k in range(8)]
+rows = list(csv.DictReader(open(f"{d}/trajectory.csv")))
+def persample_at(t):  # trajectory.csv's per-sample commands at t, for the contrast
+    lo = max(i for i, r in enumerate(rows) if float(r["time"]) <= t)
+    a, b = rows[lo], rows[min(lo + 1, len(rows) - 1)]
+    ta, tb = float(a["time"]), float(b["time"])
+    u = 0.0 if tb == ta else (t - ta) / (tb - ta)
+    return [float(a[j + "_persample"]) * (1 - u) + float(b[j + "_persample"]) * u for j in J]
+J = ["LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll",
+     "RShoulderPitch", "RShoulderRoll", "RElbowYaw", "RElbowRoll"]
+persample = len(sys.argv) > 3 and sys.argv[3] == "persample"
 def mul(A, v): return [sum(A[3 * r + c] * v[c] for c in range(3)) for r in range(3)]
 def arm(q, side):
     cp, sp, cr, sr = math.cos(q[0]), math.sin(q[0]), math.cos(q[1]), math.sin(q[1])
@@ -139,7 +149,7 @@ clock = float(re.search(r'id="mv-clock">([0-9.]+) s', html).group(1))
 best = 1e9
 for i in range(-60, 61):
     t = clock + i * 0.0001
-    q = keys_at(rep["lead_in_s"] + rep["tempo_factor"] * (t - t0))
+    q = persample_at(t) if persample else keys_at(rep["lead_in_s"] + rep["tempo_factor"] * (t - t0))
     worst = 0.0
     for side in (0, 1):
         pts = arm(q[4 * side:4 * side + 4], side)
@@ -148,12 +158,27 @@ for i in range(-60, 61):
                 ex, ey = 330 + 400 * (p[0] if v == "side" else p[1]), 150 - 400 * p[2]
                 worst = max(worst, abs(ex - x), abs(ey - y))
     best = min(best, worst)
-print("NAO drawn at", clock, "s against the keys: within", round(best, 3), "px")
-assert best < 1.0, best
+print("NAO drawn at", clock, "s against the", "per-sample commands" if persample else "keys", ": within", round(best, 3), "px")
+assert best > 3.0 if persample else best < 1.0, best
 PYEOF
 run "$PY" keys_drawn.py late.html out
 expect_status 0
 run "$PY" keys_drawn.py early.html out
+expect_status 0
+# Where the limits bite (--accel-limit 2) the keys lag the per-sample commands: the NAO drawn
+# is still the keys', pixels away from what the per-sample commands would draw (at about 6.6 s
+# of data/wave.csv, where the two differ by some 50 degrees).
+run "$OBC" fit "$DATA/wave.csv" --plots --accel-limit 2 -o slow -q
+expect_status 0
+profile=$(mktemp -d)
+timeout 180 "$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-background-networking \
+  --disable-component-update --disable-sync --no-first-run --disable-dev-shm-usage \
+  --user-data-dir="$profile" --virtual-time-budget=6200 --dump-dom "file://$PWD/slow/report.html" \
+  > slow.html 2> /dev/null && pass || fail "chromium could not render slow/report.html"
+rm -rf "$profile"
+run "$PY" keys_drawn.py slow.html slow
+expect_status 0
+run "$PY" keys_drawn.py slow.html slow persample
 expect_status 0
 
 # 4. A one-hour result: the view is decimated and says so, the page stays under 5 MB.

@@ -125,7 +125,7 @@ expect_no_path mine/plots
 mkdir hand && cp r/trajectory.csv r/weights.csv r/report.json hand/
 run "$OBC" plot hand
 expect_status 0
-expect_eq "$(python3 -c 'import json; print(len(json.load(open("hand/obc-manifest.json"))["files"]))')" 9 "files in hand's manifest"
+expect_eq "$(python3 -c 'import json; print(len(json.load(open("hand/obc-manifest.json"))["files"]))')" 10 "files in hand's manifest (the joints, the limb-direction error, report.html)"
 grep -qF '"report.json"' hand/obc-manifest.json && fail "hand's manifest lists a file obc did not write" || pass
 run "$OBC" plot hand
 expect_status 0

@@ -566,7 +566,9 @@ TEST_CASE("plot: joint SVGs are well-formed, labelled and plot every sample of a
     TempDir dir;
     Synthetic syn = writeResult(dir.path, 121, 100.0, 0.1);
     obc::PlotResult res = obc::writePlots(dir.path.string());
-    CHECK(res.files.size() == 9);
+    // the eight joints, the limb-direction error (from trajectory.csv: there is no
+    // limb_error.csv) and report.html
+    CHECK(res.files.size() == 10);
     INFO("notes: " << res.notes.size());
     CHECK(res.notes.empty());
     pythonParses(outputFiles(dir.path));
@@ -679,7 +681,7 @@ TEST_CASE("plot: report.html is self-contained, well-formed and has every part",
     auto sections = byName(*html, "section");
     std::vector<std::string> ids;
     for (const Node* s : sections) ids.push_back(s->attrOr("id"));
-    CHECK(ids == std::vector<std::string>{"summary", "errors", "motion", "plots", "weights", "warnings"});
+    CHECK(ids == std::vector<std::string>{"summary", "errors", "motion", "limb-error", "plots", "weights", "warnings"});
     std::string summary = sections[0]->allText();
     for (const char* s :
          {"/captures/a <b> & 'c'.csv", "skeleton-csv", "12.00 s", "3", "Window", "5 s",
@@ -707,7 +709,7 @@ TEST_CASE("plot: report.html is self-contained, well-formed and has every part",
 
     // The eight plots inline, and the weight heat map with its numbers.
     auto plots = byClass(*html, "obc-plot");
-    CHECK(plots.size() == 8);
+    CHECK(plots.size() == 9);  // and the limb-direction error's
     auto heat = byClass(*html, "obc-weights");
     REQUIRE(heat.size() == 1);
     CHECK(heat[0]->attrOr("data-windows") == "3");
@@ -717,7 +719,7 @@ TEST_CASE("plot: report.html is self-contained, well-formed and has every part",
     CHECK(byName(*weight_tables[0], "tr").size() == 1 + 3 * 8);
 
     // Warnings, escaped and read back; a character XML does not allow replaced.
-    auto items = findAll(*sections[5], [](const Node& n) { return n.name == "li"; });
+    auto items = findAll(*sections[6], [](const Node& n) { return n.name == "li"; });
     REQUIRE(items.size() == 2);
     CHECK(items[0]->allText() == warnings[0]);
     CHECK(items[1]->allText() == "control \xEF\xBF\xBD character");

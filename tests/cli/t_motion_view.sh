@@ -159,7 +159,7 @@ for i in range(-60, 61):
                 worst = max(worst, abs(ex - x), abs(ey - y))
     best = min(best, worst)
 print("NAO drawn at", clock, "s against the", "per-sample commands" if persample else "keys", ": within", round(best, 3), "px")
-assert best > 3.0 if persample else best < 1.0, best
+assert (best > 3.0) if persample else (best < 1.0), best
 PYEOF
 run "$PY" keys_drawn.py late.html out
 expect_status 0

@@ -1,5 +1,6 @@
 # What README.md and man/obc.1 say about cases a new user meets, checked: a kinect1-sdk frame
-# number lower than the one before is skipped and counted (as mediapipe, mmpose-3d and the live
+# number lower than the one before and a mediapipe time going back are skipped and counted (as
+# mmpose-3d and the live
 # clocks' readers skip a backward time); `obc fit -` needs -o or --stdout; the terminal shows
 # five warnings and says how many more the report holds; the composed RMS errors of
 # data/wave.csv with 5, 1 and 0.5 s windows are the README's 12.1, 2.6 and 2.0 degrees.
@@ -10,6 +11,18 @@ run "$OBC" fit back.txt -o back -q
 expect_status 0
 grep -qF '"frame number lower than the one before": 1' back/report.json && pass || fail "kinect1-sdk: the backward frame is not skipped and counted"
 grep -qF 'mmpose\-3d and kinect1\-sdk (a frame' "$OBC_SOURCE_DIR/man/obc.1" && pass || fail "man/obc.1 does not list kinect1-sdk's skip"
+
+# mediapipe: JSON Lines of the real sample's landmarks, one time going back (60 ms after 80)
+python3 - "$OBC_REAL_DATA_DIR/mediapipe/pose_test_world_landmarks.json" > mp.jsonl <<'PY'
+import json, sys
+lm = json.load(open(sys.argv[1]))["pose_world_landmarks"]
+for t in (0, 40, 80, 60, 120, 160):
+    print(json.dumps({"timestamp_ms": t, "pose_world_landmarks": lm}))
+PY
+run "$OBC" fit mp.jsonl -o mp -q
+expect_status 0
+grep -qF '"frames_skipped_by_reader": {"time lower than the frame before": 1}' mp/report.json && pass || fail "mediapipe: the backward time is not skipped and counted"
+grep -qF '"frames_used": 5' mp/report.json && pass || fail "mediapipe: $(grep -o '"frames_used": [0-9]*' mp/report.json)"
 
 run bash -c "'$OBC' fit - < '$DATA/wave.csv'"
 expect_status 2

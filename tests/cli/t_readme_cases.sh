@@ -1,7 +1,6 @@
 # What README.md and man/obc.1 say about cases a new user meets, checked: a kinect1-sdk frame
 # number lower than the one before and a mediapipe time going back are skipped and counted (as
-# mmpose-3d and the live
-# clocks' readers skip a backward time); `obc fit -` needs -o or --stdout; the terminal shows
+# mmpose-3d and the live clocks' readers skip a backward time); `obc fit -` needs -o or --stdout; the terminal shows
 # five warnings and says how many more the report holds; the composed RMS errors of
 # data/wave.csv with 5, 1 and 0.5 s windows are the README's 12.1, 2.6 and 2.0 degrees.
 need_real_data

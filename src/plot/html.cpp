@@ -93,7 +93,9 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
                (r.warnings.size() == 1 ? " warning" : " warnings");
     o += esc(sub.empty() ? std::string("NAO arm joint angles composed from motion primitives")
                          : sub);
-    o += "</p>\n<nav><a href=\"#summary\">Run</a><a href=\"#errors\">Errors</a>" +
+    o += "</p>\n<nav><a href=\"#summary\">Run</a>" +
+         std::string(r.command_stage.empty() ? "" : "<a href=\"#command-stage\">Command stage</a>") +
+         "<a href=\"#errors\">Errors</a>" +
          std::string(motion_html.empty() ? "" : "<a href=\"#motion\">Motion</a>") +
          "<a href=\"#plots\">Trajectories</a>"
          "<a href=\"#weights\">Weights</a><a href=\"#warnings\">Warnings</a></nav>\n</header>\n";
@@ -103,6 +105,18 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
     kvTable(o, "Settings", r.settings);
     o += "</div>\n</section>\n";
 
+    // What the robot is given: the command stage.
+    if (!r.command_stage.empty()) {
+        o += "<section id=\"command-stage\">\n<h2>Command stage</h2>\n";
+        o += "<p class=\"explain\">What the robot plays (commands.json's keys, commands.csv). The "
+             "command rows of this page, the NAO of the motion view and the command curves are these "
+             "keys at each frame's time (trajectory.csv's J_played); the per-sample commands "
+             "(J_persample) are what the composition would give without the stage.</p>\n";
+        o += "<div class=\"cols\">\n";
+        kvTable(o, "Command stage", r.command_stage);
+        o += "</div>\n</section>\n";
+    }
+
     // Per-joint errors.
     o += "<section id=\"errors\">\n<h2>Error per joint</h2>\n";
     o +=
@@ -110,7 +124,12 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
         "angle, in degrees: RMS and largest error, and jump, the largest step at a window boundary "
         "(the PI regulator smooths away the jumps of the composed trajectory: Figure 15 of the "
         "thesis). Clipped and speed-limited: samples the NAO limits held "
-        "back. Cost: the sum of squared errors of the composed trajectory.</p>\n";
+        "back. Cost: the sum of squared errors of the composed trajectory." +
+        std::string(r.safe_stage ? " Command: what the robot plays, the command stage's keys at each frame's "
+                                   "time (trajectory.csv's J_played); its jump is the per-sample commands' "
+                                   "(J_persample)."
+                                 : "") +
+        "</p>\n";
     o += "<table class=\"errors\">\n<tr><th rowspan=\"2\">joint</th><th rowspan=\"2\" "
          "class=\"num\">NAO range [deg]</th>"
          "<th colspan=\"3\">composed</th><th colspan=\"3\">PI regulated</th><th "
@@ -205,7 +224,8 @@ std::string reportHtml(const ReportData& r, const WeightTable& weights,
                          "</td><td class=\"num\">" + fixed(w.end_s, 2) + "</td><td class=\"num\">" +
                          (w.samples >= 0 ? std::to_string(w.samples) : std::string("\u2013")) +
                          "</td><td>" + esc(st) + "</td><td class=\"num\">" +
-                         general(w.condition, 3) + "</td>";
+                         (std::isfinite(w.condition) || w.status.empty() ? general(w.condition, 3) : std::string("singular")) +
+                         "</td>";
                     first = false;
                 } else {
                     o += "<td></td><td></td><td></td><td></td><td></td><td></td>";

@@ -13,12 +13,15 @@
 #include "format.hpp"
 #include "obc/plot.hpp"
 #include "obc/result_columns.hpp"
+#include "obc/speed_limit.hpp"
 
 namespace obc::plot {
 
 /// The four curves of a joint in trajectory.csv, in column order.
 inline constexpr int kNumCurves = 4;
-inline constexpr std::array<std::string_view, kNumCurves> kCurveNames = columns::kTrajectoryCurves;
+/// The curves drawn: trajectory.csv's J_human, J_composed, J_regulated and J_played (the
+/// commands the robot plays), named as before J_played was written.
+inline constexpr std::array<std::string_view, kNumCurves> kCurveNames = {"human", "composed", "regulated", "command"};
 
 /// One joint's picture.
 struct JointPlot {
@@ -55,5 +58,15 @@ std::array<JointPlot, 8> readTrajectory(const std::string& path, int buckets,
 /// scale, drawn in degrees); no value when the file is absent.
 std::optional<JointPlot> readLimbErrors(const std::string& path, int buckets,
                                         std::optional<std::pair<double, double>> range);
+
+/// The same plot computed from trajectory.csv, for a result without limb_error.csv (obc plot
+/// of a result fitted without --plots): the subject's directions are J_human's (equal to
+/// the run's but where --ik-continuity eased them), the floor J_human clipped and speed
+/// limited at `speed_limit`'s table speeds; with `safe` the curves are those of the safe
+/// stage's limb_error.csv (floor, regulated, persample, command), otherwise the plain one's.
+/// No value when trajectory.csv is absent or lacks the columns.
+std::optional<JointPlot> limbErrorsFromTrajectory(const std::string& path, int buckets,
+                                                  std::optional<std::pair<double, double>> range,
+                                                  SpeedLimit speed_limit, bool safe);
 
 }  // namespace obc::plot

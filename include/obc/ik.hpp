@@ -1,6 +1,8 @@
 // IK (layer 1, stages): Appendix A of the thesis, skeleton positions to the eight NAO arm angles.
 #pragma once
 
+#include <cmath>
+
 #include "obc/frame.hpp"
 #include "obc/types.hpp"
 
@@ -42,7 +44,11 @@ JointVector armAngles(const Frame& frame, IkState& state, IkFlags* flags = nullp
 /// limits [min_rad, max_rad] when there is one; else the one within half a turn of the previous
 /// frame's pitch clipped to the limits, so that the clipped target keeps the limit on the
 /// arm's side instead of flipping to the other one, and the angle never drifts by turns.
+/// It changes side only where the other limit is nearer by more than this (90 degrees: within
+/// 15 degrees of the NAO's other limit), so that an arm swung around horizontal behind the back
+/// stays on its side and one held just beyond the other limit is clipped there.
 double shoulderPitchNear(double q_rad, double previous_rad, double min_rad, double max_rad);
+inline constexpr double kShoulderPitchSideHysteresis_rad = M_PI / 2.0;
 
 /// The forward chain of docs/method.md §5.1: arm points for the given angles [rad], with the body
 /// turned by `heading` [rad] about the vertical and shoulders at `shoulder_width` [m]. Used to

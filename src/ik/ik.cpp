@@ -236,8 +236,13 @@ double shoulderPitchNear(double q_rad, double previous_rad, double min_rad, doub
     const double turn = 2.0 * M_PI;
     const double wrapped = std::remainder(q_rad, turn);  // [-pi, pi]
     if (wrapped >= min_rad && wrapped <= max_rad) return wrapped;
+    // The arm's side: within half a turn of the previous pitch clipped to the limits; the other
+    // side once the angle is much nearer its limit (a pose held beyond the other limit).
     const double reference = std::clamp(previous_rad, min_rad, max_rad);
-    return reference + std::remainder(wrapped - reference, turn);
+    const double side = reference + std::remainder(wrapped - reference, turn);
+    const double other = side + (side > 0.0 ? -turn : turn);
+    const auto beyond = [&](double a) { return std::max(min_rad - a, a - max_rad); };
+    return beyond(other) + kShoulderPitchSideHysteresis_rad < beyond(side) ? other : side;
 }
 
 }  // namespace obc

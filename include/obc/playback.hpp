@@ -63,8 +63,10 @@ public:
     void finish();
     /// keyframes.json (angleInterpolationBezier's names, times, controlPoints).
     void writeKeyframesJson(OutputFile& out);
-    /// keyframes.py (Choregraphe's names, times, keys lists, played through ALProxy).
-    void writeKeyframesPython(OutputFile& out);
+    /// keyframes.py (Choregraphe's names, times, keys lists, played through ALProxy). With a
+    /// `refusal` (why the keys must not be played: keys in collision, keys not checked), the
+    /// script says it and exits 1 before any call to the robot, as scripts/play-on-nao does.
+    void writeKeyframesPython(OutputFile& out, const std::string& refusal = {});
     /// The report's "playback" member (`"playback": {...}`) and report.txt's lines.
     std::string reportJson() const;
     std::string reportText() const;

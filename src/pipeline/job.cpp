@@ -13,6 +13,7 @@
 
 #include "obc/composer.hpp"
 #include "obc/input.hpp"
+#include "obc/numbers.hpp"
 #include "obc/output.hpp"
 #include "obc/playback.hpp"
 #include "obc/played_frames.hpp"
@@ -388,6 +389,24 @@ void FitWriters::writeAtEnd(const char* file, Write write) {
     f->close();
 }
 
+/// Why the result's keys must not be played (keyframes.py refuses them as scripts/play-on-nao
+/// does), or "" when obc's checks passed.
+std::string playRefusal(const RunReport& rep) {
+    if (rep.command.stage != CommandStageKind::safe)
+        return "the commands are --command-stage plain's, not keys checked for a robot (fit with the safe stage)";
+    const CommandStageStats& s = rep.command_stats;
+    if (s.keys_colliding > 0) {
+        std::string why = "obc found " + std::to_string(s.keys_colliding) + " keys in collision with the body";
+        if (!s.colliding.empty())
+            why += " (first: key " + std::to_string(s.colliding[0].key) + " at " + formatNumber(s.colliding[0].time_s) +
+                   " s, " + s.colliding[0].pair + ")";
+        return why + "; see report.txt";
+    }
+    if (rep.command.self_collision == SelfCollisionMode::off)
+        return "the keys were not checked for self-collision (--self-collision off)";
+    return {};
+}
+
 void FitWriters::close(RunReport& rep) {
     for (const auto& f : files_) f->close();
     if (has(Artefact::commands)) {
@@ -398,7 +417,7 @@ void FitWriters::close(RunReport& rep) {
     }
     if (has(Artefact::keyframes)) {
         writeAtEnd("keyframes.json", [&](OutputFile& f) { playback_->writeKeyframesJson(f); });
-        writeAtEnd("keyframes.py", [&](OutputFile& f) { playback_->writeKeyframesPython(f); });
+        writeAtEnd("keyframes.py", [&](OutputFile& f) { playback_->writeKeyframesPython(f, playRefusal(rep)); });
     }
     if (has(Artefact::report)) {
         writeAtEnd("report.json", [&](OutputFile& f) { writeReportJson(f, rep, report_windows_); });

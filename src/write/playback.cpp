@@ -388,6 +388,9 @@ def stop_and_rest(robot, task):
 def play(robot, stop_asked=None):
     """The steps; stop_asked() true stops as Ctrl-C does. 0 played, 1 refused or failed, 130
     stopped."""
+    if REFUSED is not None:
+        say("error: " + REFUSED + ": refusing to play")
+        return 1
     if POSTURE is None:
         why = pose_error(robot)
         if why:
@@ -425,6 +428,9 @@ def on_signal(signum, frame):
 
 
 def main():
+    if REFUSED is not None:  # before connecting: nothing is sent
+        say("error: " + REFUSED + ": refusing to play")
+        return 1
     ip = sys.argv[1] if len(sys.argv) > 1 else "nao.local"
     port = int(sys.argv[2]) if len(sys.argv) > 2 else 9559
     signal.signal(signal.SIGINT, on_signal)
@@ -446,7 +452,7 @@ if __name__ == "__main__" and "GeneratedClass" not in globals():  # not in a Cho
 
 }  // namespace
 
-void PlaybackWriter::writeKeyframesPython(OutputFile& out) {
+void PlaybackWriter::writeKeyframesPython(OutputFile& out, const std::string& refusal) {
     const bool named = !opt_.posture.empty();
     std::string& b = out.buf();
     b += "#!/usr/bin/env python\n"
@@ -457,8 +463,10 @@ void PlaybackWriter::writeKeyframesPython(OutputFile& out) {
          "\n"
          "Python 2.7 with the naoqi SDK (NAOqi 2.1 to 2.8), or Python 3 with NAOqi 2.9's qi. The file\n"
          "carries the steps of obc's scripts/play-on-nao and needs no other file:\n\n";
+    b += "  0. refuse, before connecting, a result whose keys obc's checks did not pass (REFUSED below:\n"
+         "     keys in collision with the body, keys not checked, --command-stage plain's commands);\n";
     if (!named)
-        b += "  0. every arm joint within 3 deg of the first keys (the pose of --posture current:FILE),\n"
+        b += "     every arm joint within 3 deg of the first keys (the pose of --posture current:FILE),\n"
              "     else refuse: nothing is sent;\n";
     b += "  1. ALMotion.wakeUp(); the arms' collision protection on (refuse and rest when it cannot\n"
          "     be); the arms' stiffness 1;\n";
@@ -490,6 +498,10 @@ void PlaybackWriter::writeKeyframesPython(OutputFile& out) {
          "        self.stop_asked = True\n"
          "\"\"\"\n\nimport signal\nimport sys\nimport time\n\n";
     b += named ? "POSTURE = \"" + opt_.posture + "\"\n" : "POSTURE = None  # the keys start from the robot's pose\n";
+    // why obc's own checks say these keys must not be played (None: they passed)
+    b += "REFUSED = ";
+    if (refusal.empty()) b += "None\n";
+    else appendJsonString(b, refusal), b += "\n";
     b += "\nnames = list()\ntimes = list()\nkeys = list()\n";
     for (int j = 0; j < kNumArmJoints; ++j) {
         auto& J = keys_->joints[static_cast<std::size_t>(j)];

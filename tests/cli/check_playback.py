@@ -246,12 +246,18 @@ def main():
         if script["names"] != NAMES or script["times"] != doc["times"] or script["keys"] != doc["controlPoints"]:
             bad.append("keyframes.py: its lists differ from keyframes.json")
         sys.argv = ["keyframes.py", "192.0.2.1"]
-        script["main"]()
-        played = [c for c in calls if c[1] == "angleInterpolationBezier"]
-        if len(played) != 1 or played[0][2] != (NAMES, doc["times"], doc["controlPoints"]):
-            bad.append("keyframes.py: angleInterpolationBezier(names, times, keys) was not called once with the lists")
-        if not calls or calls[-1][1] != "rest":
-            bad.append("keyframes.py: does not end with rest()")
+        status = script["main"]()
+        if script.get("REFUSED") is not None:
+            # obc's checks did not pass (keys in collision or not checked, the plain stage):
+            # refused before any call
+            if status != 1 or calls:
+                bad.append("keyframes.py: REFUSED is set, yet it did not refuse before any call")
+        else:
+            played = [c for c in calls if c[1] == "angleInterpolationBezier"]
+            if len(played) != 1 or played[0][2] != (NAMES, doc["times"], doc["controlPoints"]):
+                bad.append("keyframes.py: angleInterpolationBezier(names, times, keys) was not called once with the lists")
+            if not calls or calls[-1][1] != "rest":
+                bad.append("keyframes.py: does not end with rest()")
         print("keyframes.json: keys %s for %d commands, largest deviation %.4f deg, "
               "%d keys changing slope by more than %.4g rad/s, largest step %.4f rad/s"
               % (counts, n, worst / DEG, steps_over, step_limit, step_worst))

@@ -24,6 +24,11 @@ for preset in thesis fidelity; do
       standin naoqi -- "$PY" "$PLAYER" "$out" --ip 10.0.0.7 --port 9600
       refused "keys in collision with the body"
       echo "$out: refused: $(cat stdout)"
+      # keyframes.py of the same result refuses it too, before any call
+      run "$OBC" fit "$f" -o "$out-kf" -q --preset $preset --outputs keyframes
+      expect_status 0
+      standin naoqi -- "$PY" "$out-kf/keyframes.py" 10.0.0.7 9600
+      refused "keys in collision with the body"
     fi
   done
 done

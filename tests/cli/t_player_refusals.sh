@@ -122,3 +122,14 @@ for limit in 0.5 off; do
   expect_status 0
   expect_stdout "accelerations within 20 rad/s^2"
 done
+
+# keyframes.py refuses what obc's own checks did not pass, before connecting: keys not checked
+# for self-collision, the plain stage's commands (keys in collision: t_player_real.sh)
+run "$OBC" fit "$DATA/wave.csv" -o kf_unchecked -q --outputs keyframes --self-collision off
+expect_status 0
+standin naoqi -- "$PY" kf_unchecked/keyframes.py 10.0.0.7 9600
+refused "keyframes.py: error: the keys were not checked for self-collision (--self-collision off): refusing to play"
+run "$OBC" fit "$DATA/wave.csv" -o kf_plain -q --outputs keyframes --command-stage plain
+expect_status 0
+standin qi -- "$PY" kf_plain/keyframes.py 10.0.0.7 9600
+refused "keyframes.py: error: the commands are --command-stage plain's, not keys checked for a robot"

@@ -326,6 +326,29 @@ WeightTable readWeights(const std::string& path, int max_windows) {
     return t;
 }
 
+namespace {
+
+/// The limb-direction plot of `dec`'s four curves (floor, then the stages: with the safe stage
+/// the PI regulated, the per-sample commands and the keys; else composed, regulated, command).
+JointPlot limbErrorPlot(const Decimator& dec, bool safe, const std::array<bool, kNumCurves>& present) {
+    JointPlot p;
+    p.joint = "Limb-direction error";
+    p.t_min = dec.samples() ? dec.tMin() : kNaN;
+    p.t_max = dec.samples() ? dec.tMax() : kNaN;
+    p.samples = dec.samples();
+    p.decimated = !dec.exact();
+    p.labels = safe ? std::array<std::string, 4>{"floor", "PI regulated", "per-sample command", "command (the keys)"}
+                    : std::array<std::string, 4>{"floor", "composed", "PI regulated", "command"};
+    p.y_label = "error [deg]";
+    for (int c = 0; c < kNumCurves; ++c) {
+        p.present[static_cast<std::size_t>(c)] = present[static_cast<std::size_t>(c)];
+        if (present[static_cast<std::size_t>(c)]) p.curves[static_cast<std::size_t>(c)] = dec.points(c);
+    }
+    return p;
+}
+
+}  // namespace
+
 std::optional<JointPlot> readLimbErrors(const std::string& path, int buckets,
                                         std::optional<std::pair<double, double>> range) {
     if (!regularResultFile(path)) return std::nullopt;
@@ -357,19 +380,7 @@ std::optional<JointPlot> readLimbErrors(const std::string& path, int buckets,
                                                  std::string(names[static_cast<std::size_t>(c)])) / kDegPerRad;
         dec.add(t, values);
     }
-    JointPlot p;
-    p.joint = "Limb-direction error";
-    p.t_min = dec.samples() ? dec.tMin() : kNaN;
-    p.t_max = dec.samples() ? dec.tMax() : kNaN;
-    p.samples = dec.samples();
-    p.decimated = !dec.exact();
-    p.labels = safe ? std::array<std::string, 4>{"floor", "PI regulated", "per-sample command", "command (the keys)"}
-                    : std::array<std::string, 4>{"floor", "composed", "PI regulated", "command"};
-    p.y_label = "error [deg]";
-    for (int c = 0; c < kNumCurves; ++c) {
-        p.present[static_cast<std::size_t>(c)] = col[c] >= 0;
-        if (col[c] >= 0) p.curves[static_cast<std::size_t>(c)] = dec.points(c);
-    }
+    JointPlot p = limbErrorPlot(dec, safe, {col[0] >= 0, col[1] >= 0, col[2] >= 0, col[3] >= 0});
     return p;
 }
 
@@ -499,19 +510,7 @@ std::optional<JointPlot> limbErrorsFromTrajectory(const std::string& path, int b
         for (std::size_t k = 0; k < 4; ++k) values[k] = err(*stage[k]) / kDegPerRad;
         dec.add(t, values);
     }
-    JointPlot p;
-    p.joint = "Limb-direction error";
-    p.t_min = dec.samples() ? dec.tMin() : kNaN;
-    p.t_max = dec.samples() ? dec.tMax() : kNaN;
-    p.samples = dec.samples();
-    p.decimated = !dec.exact();
-    p.labels = safe ? std::array<std::string, 4>{"floor", "PI regulated", "per-sample command", "command (the keys)"}
-                    : std::array<std::string, 4>{"floor", "composed", "PI regulated", "command"};
-    p.y_label = "error [deg]";
-    for (int c = 0; c < kNumCurves; ++c) {
-        p.present[static_cast<std::size_t>(c)] = true;
-        p.curves[static_cast<std::size_t>(c)] = dec.points(c);
-    }
+    JointPlot p = limbErrorPlot(dec, safe, {true, true, true, true});
     return p;
 }
 

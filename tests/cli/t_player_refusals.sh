@@ -133,3 +133,17 @@ run "$OBC" fit "$DATA/wave.csv" -o kf_plain -q --outputs keyframes --command-sta
 expect_status 0
 standin qi -- "$PY" kf_plain/keyframes.py 10.0.0.7 9600
 refused "keyframes.py: error: the commands are --command-stage plain's, not keys checked for a robot"
+
+# --posture current:FILE: the file agrees with the result's postureAngles (within 3 degrees)
+echo '[1.0, 0.3, -1.2, -0.8, 1.1, -0.3, 1.2, 0.9]' > here.json
+run "$OBC" fit "$DATA/wave.csv" -o from_here -q --posture current:here.json
+expect_status 0
+run "$PY" "$PLAYER" from_here --dry-run --posture current:here.json
+expect_status 0
+printf 'RElbowRoll,LShoulderPitch,LShoulderRoll,LElbowYaw,LElbowRoll,RShoulderPitch,RShoulderRoll,RElbowYaw\n0.9,1.0,0.3,-1.2,-0.8,1.1,-0.3,1.2\n' > here.csv
+run "$PY" "$PLAYER" from_here --dry-run --posture current:here.csv
+expect_status 0
+echo '{"LShoulderPitch": 1.0, "LShoulderRoll": 0.3, "LElbowYaw": -1.2, "LElbowRoll": -0.8, "RShoulderPitch": 1.1, "RShoulderRoll": -0.3, "RElbowYaw": 1.2, "RElbowRoll": 0.987266}' > moved.json
+refuses from_here "play-on-nao: error: --posture current:moved.json disagrees with the result: its RElbowRoll is 56.6 deg, the result starts at 51.6 deg" --posture current:moved.json
+echo '[1.0, 0.3]' > short.json
+refuses from_here "play-on-nao: error: --posture current:short.json does not give the eight arm angles" --posture current:short.json

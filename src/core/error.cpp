@@ -1,6 +1,7 @@
 #include "obc/error.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <csignal>
 
 namespace obc {
@@ -44,9 +45,13 @@ void appendEscaped(std::string& out, std::string_view s) {
     }
 }
 
-volatile std::sig_atomic_t g_signal = 0;
+// The pending signal: set by the handler, read by every thread of the run (the readers', the
+// fitting's and the writers'), so an atomic rather than a volatile sig_atomic_t, whose reads
+// from other threads race; a lock-free atomic is safe in a signal handler.
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free atomic");
 
-extern "C" void onSignal(int sig) { g_signal = sig; }
+extern "C" void onSignal(int sig) { g_signal.store(sig, std::memory_order_relaxed); }
 }  // namespace
 
 std::size_t utf8SequenceLength(std::string_view s, std::size_t i) {
@@ -118,10 +123,10 @@ void installSignalHandlers() {
     std::signal(SIGPIPE, SIG_IGN);  // a closed pipe shows up as EPIPE on write
 }
 
-bool interruptRequested() { return g_signal != 0; }
+bool interruptRequested() { return g_signal.load(std::memory_order_relaxed) != 0; }
 
 void checkInterrupted() {
-    if (g_signal != 0) throw Interrupted();
+    if (g_signal.load(std::memory_order_relaxed) != 0) throw Interrupted();
 }
 
 }  // namespace obc

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "format.hpp"
+#include "result_file.hpp"
 #include "obc/body_model.hpp"
 #include "obc/error.hpp"
 #include "obc/input.hpp"
@@ -107,7 +108,7 @@ std::string viewSvg(const MotionTrack& tr, std::size_t at, bool side) {
 MotionTrack readMotionTrack(const std::string& path, std::size_t max_frames) {
     max_frames = std::max<std::size_t>(max_frames, 2);
     MotionTrack tr;
-    auto in = InputFile::open(path);
+    auto in = openResultFile(path);  // a regular file only, as the plots read it
     LineReader lines(*in);
     std::string_view line;
     if (!lines.next(line)) return tr;

@@ -20,15 +20,10 @@
 #include "obc/options.hpp"
 #include "obc/result_columns.hpp"
 #include "report_data.hpp"
+#include "result_file.hpp"
 
 namespace obc::plot {
 
-namespace {
-
-using nlohmann::json;
-
-/// Throws Error(no_input) when `path` is there and is not a regular file: a FIFO would block
-/// the open until a writer came, a device might never end. Returns whether it is there.
 bool regularResultFile(const std::string& path) {
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0) return false;
@@ -47,6 +42,11 @@ std::unique_ptr<InputFile> openResultFile(const std::string& path) {
                     e.what() + std::string(" (is this a folder written by obc fit?)"));
     }
 }
+
+namespace {
+
+using nlohmann::json;
+
 
 // Reads the header line of a result CSV file.
 std::vector<std::string> readHeader(LineReader& lines, const std::string& name) {

@@ -39,6 +39,8 @@ void warnUnusedOptions(const ReaderOptions& o, ReaderInfo& info, bool uses_rate,
         info.warnings.push_back("--body ignored: " + info.format + " files hold one person");
     if (!o.joint_map.empty() && info.format != "bvh")
         info.warnings.push_back("--joint-map ignored: it applies to bvh only");
+    if (!o.marker_map.empty() && info.format != "c3d")
+        info.warnings.push_back("--marker-map ignored: it applies to c3d only");
     if (!uses_hand_joint && o.hand_joint)
         info.warnings.push_back("--hand-joint ignored: " + info.format +
                                 " has no separate wrist and hand joints");

@@ -166,6 +166,7 @@ TEST_CASE("options a format ignores are reported", "[registry]") {
     o.user = 1;  // the sample's user: used, not ignored
     o.body = "7";
     o.joint_map = "left_shoulder=x";
+    o.marker_map = "left_shoulder=LSHO";
     o.rate_hz = 20;
     o.hand_joint = true;
     const std::string text = sampleOf("ros-tf-csv");
@@ -185,4 +186,5 @@ TEST_CASE("options a format ignores are reported", "[registry]") {
     CHECK(has("--hand-joint ignored"));
     CHECK_FALSE(has("--user ignored"));
     CHECK(has("--joint-map ignored: it applies to bvh only"));
+    CHECK(has("--marker-map ignored: it applies to c3d only"));
 }

@@ -334,8 +334,7 @@ void FitWriters::makeCommandFeed(const FitInput& input) {
     // The limb-direction error before the command stage: with the safe stage, its series rows
     // wait in PlayedFrames for the keys the stage makes of the same window.
     if (keys_) {
-        OutputFile* traj = traj_csv_ ? traj_file_ : nullptr;
-        played_ = std::make_unique<PlayedFrames>(traj, limb_series_, !folder_ && !input.in->isRegularFile());
+        played_ = std::make_unique<PlayedFrames>(traj_file_, limb_series_, !folder_ && !input.in->isRegularFile());
         keys_->setPlayed(played_.get());
     }
     limb_ = std::make_unique<LimbErrorSink>(job_.options.speed_limit, limb_series_, played_.get());

@@ -328,6 +328,10 @@ WeightTable readWeights(const std::string& path, int max_windows) {
 
 namespace {
 
+/// Joint j's command column in a trajectory.csv of obc 0.1.0 (its per-sample commands), read
+/// where J_played is missing.
+std::string legacyCommandColumn(std::size_t j) { return std::string(kArmJointNames[j]) + "_command"; }
+
 /// The limb-direction plot of `dec`'s four curves (floor, then the stages: with the safe stage
 /// the PI regulated, the per-sample commands and the keys; else composed, regulated, command).
 JointPlot limbErrorPlot(const Decimator& dec, bool safe, const std::array<bool, kNumCurves>& present) {
@@ -406,7 +410,7 @@ std::array<JointPlot, 8> readTrajectory(const std::string& path, int buckets,
             std::string name = c == 3 ? columns::played(j) : columns::trajectory(j, c);
             int k = columnOf(header, name);
             if (k < 0 && c == 3) {
-                const std::string old_name = std::string(kArmJointNames[j]) + "_command";
+                const std::string old_name = legacyCommandColumn(j);
                 if ((k = columnOf(header, old_name)) >= 0) name = old_name;
             }
             col[j * kNumCurves + c] = k;
@@ -479,7 +483,7 @@ std::optional<JointPlot> limbErrorsFromTrajectory(const std::string& path, int b
     for (std::size_t j = 0; j < 8; ++j) {
         for (std::size_t c = 0; c < 4; ++c) col[j][c] = columnOf(header, columns::trajectory(j, c));
         col[j][4] = columnOf(header, columns::played(j));
-        if (col[j][4] < 0) col[j][4] = columnOf(header, std::string(kArmJointNames[j]) + "_command");
+        if (col[j][4] < 0) col[j][4] = columnOf(header, legacyCommandColumn(j));
         if (col[j][3] < 0) col[j][3] = col[j][4];
         for (int c : col[j])
             if (c < 0) return std::nullopt;
@@ -681,9 +685,9 @@ void readCommandStage(const json& doc, ReportData& r) {
         return;
     }
     r.safe_stage = true;
-    auto num = [&](const char* key, int digits = 6) {
+    auto num = [&](const char* key) {
         const json* v = member(c, key);
-        return v ? display(*v) : std::string("not given") + (digits ? "" : "");
+        return v ? display(*v) : std::string("not given");
     };
     rows.emplace_back("Stage", "safe: keys on a grid from and back to the posture, within the limits");
     rows.emplace_back("Posture", num("posture"));
